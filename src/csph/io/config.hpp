@@ -1,0 +1,71 @@
+#pragma once
+// The resolved deck (design.md section 5). Parsed strictly by io/deck.cpp; every field here has
+// a deck key documented in docs/deck.md.
+#include <string>
+#include <vector>
+
+#include "csph/materials/material.hpp"
+#include "csph/physics/boundary.hpp"
+#include "csph/setup/body.hpp"
+
+namespace csph {
+
+struct MetaSpec {
+  std::string title;
+  std::string reference;
+};
+
+struct RunSpec {
+  double t_end = 0;          // us (required)
+  double cfl = 0.3;          // Courant number of the time-step vote
+  std::string kernel = "wendland_c2";  // "wendland_c2" | "cubic_spline"
+  std::string riemann = "dukowicz";    // "dukowicz" | "acoustic"
+  double h_factor = 1.2;     // h = h_factor * (m/rho)^(1/3)
+  double neighbor_skin = 0.1;  // Verlet skin, fraction of h
+  double dt_initial = 0;     // 0: from the CFL vote
+  double dt_max = 1e30;      // us
+  double dt_growth = 1.25;   // dt_new <= dt_growth * dt_old
+  double density_change = 0.05;  // |drho/rho| per step <= this
+  long max_steps = 0;        // 0: no limit
+  int threads = 0;           // 0: OpenMP default
+};
+
+struct OutputSpec {
+  std::vector<double> snapshot_times;    // us
+  double snapshot_every = 0;             // us, 0: off
+  double checkpoint_every = 0;           // us of simulated time, 0: off
+  double checkpoint_every_minutes = 15;  // wall-clock minutes, 0: off
+  double progress_every_seconds = 2;     // live progress line interval
+  bool final_snapshot = true;            // snapshot at t_end
+};
+
+struct ProbeSpec {
+  std::string name;              // column prefix in probes.csv (default probe<N>)
+  std::string kind = "tracer";   // "tracer": follows the particle nearest to position at t = 0
+  Vec3 position{};
+  std::vector<std::string> fields = {"velocity", "pressure"};
+  double every = 0;              // us between samples, 0: every step
+};
+
+struct MaterialSpec {
+  MaterialDef def;
+  // deck context for messages
+  std::string where;
+};
+
+struct SimulationConfig {
+  std::string deck_path;
+  MetaSpec meta;
+  RunSpec run;
+  OutputSpec output;
+  std::vector<MaterialSpec> materials;  // index = material id
+  std::vector<BodySpec> bodies;
+  std::vector<BoundarySpec> boundaries;
+  std::vector<EnergySourceSpec> energy_sources;
+  std::vector<ProbeSpec> probes;
+  std::string resolved_toml;  // the resolved deck, defaults filled (used_deck.toml)
+
+  int material_id(const std::string& name) const;
+};
+
+}  // namespace csph

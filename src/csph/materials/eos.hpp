@@ -1,0 +1,46 @@
+#pragma once
+// Equation-of-state model interface. The physics lives in pure point-wise functions
+// (eos/*.hpp); a model object only binds parameters and loops them over a material range.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "csph/materials/params.hpp"
+#include "csph/particles/store.hpp"
+
+namespace csph {
+
+// What the pair loop needs from an EOS at one particle.
+struct EosResult {
+  double p = 0;  // pressure, GPa
+  double c = 0;  // Eulerian sound speed, km/s
+  double s = 1;  // Us-up slope for the Dukowicz solver (dimensionless, > 0)
+  double T = 0;  // temperature, K (0 where the EOS has none)
+};
+
+class EosModel {
+ public:
+  virtual ~EosModel() = default;
+  virtual double reference_density() const = 0;  // g/cm^3
+  // Evaluate the EOS at one state.
+  virtual EosResult eval(double rho, double e) const = 0;
+  // Specific energy for a given density and pressure (initial conditions).
+  virtual double energy_from_pressure(double rho, double p) const = 0;
+  virtual bool has_temperature() const { return false; }
+  // Update p, c, s (and T) for owned particles [b, e). Default loops eval().
+  virtual void update(ParticleStore& ps, std::size_t b, std::size_t e) const;
+};
+
+struct EosEntry {
+  std::string name;
+  std::string description;
+  std::string reference;  // paper / equation numbers
+  std::vector<ParamSpec> params;
+  std::unique_ptr<EosModel> (*make)(const ParamSet&);
+};
+
+// The EOS registry: deck name -> constructor. The model tests sweep this list.
+const std::vector<EosEntry>& eos_registry();
+const EosEntry* find_eos(const std::string& name);
+
+}  // namespace csph

@@ -1,0 +1,46 @@
+// REFERENCES: shell-paper Table III (Pb, PMMA); physics-notes.md section 10 (compendium sets,
+// with their trust labels).
+#include "csph/materials/library.hpp"
+
+namespace csph {
+
+const std::vector<LibrarySet>& material_library() {
+  static const std::vector<LibrarySet> lib = {
+      {"pb_shell_paper", "lead, Mie-Grueneisen", "mie_gruneisen",
+       {{"rho0", 11.35}, {"c0", 2.58}, {"s", 1.26}, {"gamma0", 1.7}},
+       "shell-paper Table III [reference paper]"},
+      {"pmma_shell_paper", "plexiglass, Mie-Grueneisen", "mie_gruneisen",
+       {{"rho0", 1.19}, {"c0", 3.5}, {"s", 1.15}, {"gamma0", 0.97}},
+       "shell-paper Table III [reference paper]"},
+      {"cu_ofhc", "OFHC copper, Mie-Grueneisen", "mie_gruneisen",
+       {{"rho0", 8.93}, {"c0", 3.94}, {"s", 1.489}, {"gamma0", 2.02}, {"gruneisen_q", 1.0}},
+       "Steinberg UCRL-MA-106439 via Uintah SCG_CopperOFHC.xml [checked]"},
+      {"al_6061", "aluminium 6061-T6, Mie-Grueneisen", "mie_gruneisen",
+       {{"rho0", 2.703}, {"c0", 5.24}, {"s", 1.40}, {"gamma0", 1.97}, {"gruneisen_q", 1.0}},
+       "Steinberg via Uintah SCG_Aluminum6061-T6.xml [checked]"},
+      {"lif", "lithium fluoride [100], Mie-Grueneisen", "mie_gruneisen",
+       {{"rho0", 2.638}, {"c0", 5.15}, {"s", 1.35}, {"gamma0", 1.69}, {"gruneisen_q", 1.0}},
+       "Steinberg via Uintah SCG_LithiumFluoride.xml [checked]"},
+      {"pb_steinberg", "lead, Mie-Grueneisen (linear term of Steinberg's fit)", "mie_gruneisen",
+       {{"rho0", 11.34}, {"c0", 2.006}, {"s", 1.429}, {"gamma0", 2.74}, {"gruneisen_q", 1.0}},
+       "Steinberg 1996 [unconfirmed]"},
+      {"pmma_lasl", "PMMA, Mie-Grueneisen", "mie_gruneisen",
+       {{"rho0", 1.186}, {"c0", 2.598}, {"s", 1.516}, {"gamma0", 0.97}, {"gruneisen_q", 1.0}},
+       "Marsh, LASL Shock Hugoniot Data 1980 [unconfirmed]"},
+      {"ideal_gas_1.4", "diatomic ideal gas, gamma = 1.4, rho0 = 1", "ideal_gas",
+       {{"rho0", 1.0}, {"gamma", 1.4}},
+       "verification gas (Sod, Sedov)"},
+      {"ideal_gas_5/3", "monatomic ideal gas, gamma = 5/3, rho0 = 1", "ideal_gas",
+       {{"rho0", 1.0}, {"gamma", 5.0 / 3.0}},
+       "verification gas (Noh)"},
+  };
+  return lib;
+}
+
+const LibrarySet* find_library_set(const std::string& name) {
+  for (const auto& s : material_library())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+}  // namespace csph

@@ -1,0 +1,60 @@
+#include "csph/materials/material.hpp"
+
+#include <fmt/format.h>
+
+#include "csph/core/require.hpp"
+#include "csph/materials/library.hpp"
+
+namespace csph {
+
+Material::Material(MaterialDef def) : def_(std::move(def)) {
+  const EosEntry* e = find_eos(def_.eos);
+  CSPH_REQUIRE(e != nullptr, "unknown EOS " + def_.eos);
+  eos_ = e->make(def_.params);
+}
+
+std::vector<int> Material::required_fields() const {
+  std::vector<int> f;
+  if (eos_->has_temperature()) f.push_back(F::temperature.index);
+  return f;
+}
+
+std::vector<ParamSpec> material_param_specs(const std::string& eos) {
+  std::vector<ParamSpec> specs;
+  if (const EosEntry* e = find_eos(eos)) specs = e->params;
+  return specs;
+}
+
+MaterialDef resolve_material(const std::string& name, const std::string& library,
+                             const std::string& eos,
+                             const std::vector<std::pair<std::string, double>>& overrides,
+                             const std::string& context) {
+  MaterialDef d;
+  d.name = name;
+  d.library = library;
+  if (!library.empty()) {
+    const LibrarySet* set = find_library_set(library);
+    if (!set) throw InputError(fmt::format("{}: unknown library set '{}'", context, library));
+    d.eos = set->eos;
+    d.source = set->source;
+    for (const auto& [k, v] : set->params) d.params.set(k, v);
+  }
+  if (!eos.empty()) d.eos = eos;
+  if (d.eos.empty())
+    throw InputError(fmt::format("{}: give 'library' or 'eos' for material '{}'", context, name));
+  const EosEntry* e = find_eos(d.eos);
+  if (!e) throw InputError(fmt::format("{}: unknown eos '{}'", context, d.eos));
+  const auto specs = material_param_specs(d.eos);
+  for (const auto& [k, v] : overrides) {
+    bool known = false;
+    for (const auto& s : specs) known = known || s.name == k;
+    if (!known)
+      throw InputError(fmt::format("{}: '{}' is not a parameter of eos '{}'", context, k, d.eos));
+    d.params.set(k, v);
+  }
+  if (d.source.empty()) d.source = "deck";
+  resolve_params(specs, d.params, context);
+  return d;
+}
+
+}  // namespace csph

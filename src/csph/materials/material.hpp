@@ -1,0 +1,48 @@
+#pragma once
+// A material: one EOS plus (later issues) optional strength, damage and reaction models, bound to
+// resolved parameters. Materials are updated per contiguous range of owned particles before the
+// pair loop; the pair loop reads only the cached p, c, s.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "csph/materials/eos.hpp"
+#include "csph/materials/params.hpp"
+
+namespace csph {
+
+struct MaterialDef {
+  std::string name;         // deck name, e.g. "lead"
+  std::string library;      // library set it started from ("" if none)
+  std::string eos;          // EOS registry name
+  ParamSet params;          // resolved (defaults filled, ranges checked)
+  std::string source;       // where the numbers come from
+};
+
+class Material {
+ public:
+  explicit Material(MaterialDef def);
+  const MaterialDef& def() const { return def_; }
+  const std::string& name() const { return def_.name; }
+  const EosModel& eos() const { return *eos_; }
+  double rho0() const { return eos_->reference_density(); }
+  // On-demand fields this material needs (field-table indices).
+  std::vector<int> required_fields() const;
+  // Point-wise state update for owned particles [b, e) (p, c, s, T).
+  void update(ParticleStore& ps, std::size_t b, std::size_t e) const { eos_->update(ps, b, e); }
+
+ private:
+  MaterialDef def_;
+  std::unique_ptr<EosModel> eos_;
+};
+
+// Builds a MaterialDef from a library name and/or explicit model names and parameter overrides;
+// throws InputError naming `context` (e.g. "deck.toml:12 [materials.lead]") on bad input.
+MaterialDef resolve_material(const std::string& name, const std::string& library,
+                             const std::string& eos, const std::vector<std::pair<std::string, double>>& overrides,
+                             const std::string& context);
+
+// All parameter specs a material with these models accepts (for "did you mean" and docs).
+std::vector<ParamSpec> material_param_specs(const std::string& eos);
+
+}  // namespace csph

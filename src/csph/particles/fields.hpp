@@ -1,0 +1,126 @@
+#pragma once
+// REFERENCES: design.md section 2 ("one field table") and section 6 (snapshot layout).
+//
+// The field table: one row per per-particle quantity. It drives storage, snapshot output,
+// checkpoints (every evolved and rate field), halo copies to ghosts (symmetry planes, periodic
+// images, MPI neighbours) and migration. Adding a field is one row here (plus, for code that uses
+// it by name, a handle below).
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "csph/core/vec3.hpp"
+
+namespace csph {
+
+enum class FieldType : std::uint8_t { f64, vec3, sym6, i64, i32 };
+
+// evolved: state integrated in time (in checkpoints). rate: time derivatives the integrator reuses
+// across a step boundary (in checkpoints). derived: recomputed from evolved state. scratch: lives
+// within a step only.
+enum class Role : std::uint8_t { evolved, rate, derived, scratch };
+
+// Which particles carry the field: all of them, or only those whose material asks for it.
+enum class Presence : std::uint8_t { always, on_demand };
+
+struct FieldSpec {
+  std::string_view name;
+  std::string_view unit;
+  FieldType type;
+  Role role;
+  Presence presence;
+  bool halo;    // copied to ghost particles before the pair loop
+  bool output;  // written to snapshots
+  bool is_position;  // transforms as a point (translation + reflection) rather than a vector
+  std::string_view description;
+};
+
+namespace field_table_detail {
+using enum FieldType;
+using enum Role;
+using enum Presence;
+// clang-format off
+inline constexpr FieldSpec table[] = {
+  // name                 unit      type  role     presence   halo   output pos    description
+  {"id",                  "1",      i64,  evolved, always,    true,  true,  false, "global particle id, unique for the run"},
+  {"material",            "1",      i32,  evolved, always,    true,  true,  false, "material index into /materials"},
+  {"position",            "mm",     vec3, evolved, always,    true,  true,  true,  "particle position"},
+  {"velocity",            "km/s",   vec3, evolved, always,    true,  true,  false, "velocity"},
+  {"mass",                "mg",     f64,  evolved, always,    true,  true,  false, "particle mass"},
+  {"density",             "g/cm^3", f64,  evolved, always,    true,  true,  false, "mass density"},
+  {"specific_energy",     "MJ/kg",  f64,  evolved, always,    true,  true,  false, "specific internal energy"},
+  {"pressure",            "GPa",    f64,  derived, always,    true,  true,  false, "pressure (positive in compression)"},
+  {"sound_speed",         "km/s",   f64,  derived, always,    true,  true,  false, "Eulerian sound speed used by the contact solver"},
+  {"hugoniot_slope",      "1",      f64,  derived, always,    true,  false, false, "slope s of Us = c + s up used by the Dukowicz solver"},
+  {"smoothing_length",    "mm",     f64,  derived, always,    true,  true,  false, "smoothing length h (kernel support 2h)"},
+  {"temperature",         "K",      f64,  derived, on_demand, false, true,  false, "temperature, where the EOS defines one"},
+  {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
+  {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
+  {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, false, "de/dt from the pair loop"},
+  {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, false, "largest pair signal speed, for the time-step vote"},
+  {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, false, "v at the half step (integrator)"},
+  {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, false, "rho at the half step (integrator)"},
+  {"energy_half",         "MJ/kg",  f64,  scratch, always,    false, false, false, "e at the half step (integrator)"},
+};
+// clang-format on
+}  // namespace field_table_detail
+
+inline constexpr auto& kFieldTable = field_table_detail::table;
+inline constexpr int kFieldCount = static_cast<int>(std::size(kFieldTable));
+
+consteval int field_index(std::string_view name) {
+  for (int k = 0; k < kFieldCount; ++k)
+    if (kFieldTable[k].name == name) return k;
+  throw "unknown field name";  // a compile error when evaluated in a constant expression
+}
+
+// Runtime lookup by name (deck, analysis); -1 if unknown.
+int find_field(std::string_view name);
+
+// Typed handles so that code reads store[F::density][i] with the element type checked at compile time.
+template <class T>
+struct FieldRef {
+  int index;
+};
+
+template <class T>
+consteval FieldType field_type_of();
+template <> consteval FieldType field_type_of<double>() { return FieldType::f64; }
+template <> consteval FieldType field_type_of<Vec3>() { return FieldType::vec3; }
+template <> consteval FieldType field_type_of<SymTensor3>() { return FieldType::sym6; }
+template <> consteval FieldType field_type_of<std::int64_t>() { return FieldType::i64; }
+template <> consteval FieldType field_type_of<std::int32_t>() { return FieldType::i32; }
+
+template <class T>
+consteval FieldRef<T> field(std::string_view name) {
+  const int k = field_index(name);
+  if (kFieldTable[k].type != field_type_of<T>()) throw "field type mismatch";
+  return FieldRef<T>{k};
+}
+
+namespace F {
+inline constexpr auto id = field<std::int64_t>("id");
+inline constexpr auto material = field<std::int32_t>("material");
+inline constexpr auto position = field<Vec3>("position");
+inline constexpr auto velocity = field<Vec3>("velocity");
+inline constexpr auto mass = field<double>("mass");
+inline constexpr auto density = field<double>("density");
+inline constexpr auto specific_energy = field<double>("specific_energy");
+inline constexpr auto pressure = field<double>("pressure");
+inline constexpr auto sound_speed = field<double>("sound_speed");
+inline constexpr auto hugoniot_slope = field<double>("hugoniot_slope");
+inline constexpr auto smoothing_length = field<double>("smoothing_length");
+inline constexpr auto temperature = field<double>("temperature");
+inline constexpr auto acceleration = field<Vec3>("acceleration");
+inline constexpr auto density_rate = field<double>("density_rate");
+inline constexpr auto energy_rate = field<double>("energy_rate");
+inline constexpr auto signal_speed = field<double>("signal_speed");
+inline constexpr auto velocity_half = field<Vec3>("velocity_half");
+inline constexpr auto density_half = field<double>("density_half");
+inline constexpr auto energy_half = field<double>("energy_half");
+}  // namespace F
+
+int components(FieldType t);       // doubles or integers per particle: 1, 3 or 6
+std::size_t element_bytes(FieldType t);
+
+}  // namespace csph

@@ -1,0 +1,179 @@
+#include "csph/particles/store.hpp"
+
+namespace csph {
+
+namespace {
+ParticleStore::Column make_column(FieldType t) {
+  switch (t) {
+    case FieldType::f64: return std::vector<double>{};
+    case FieldType::vec3: return std::vector<Vec3>{};
+    case FieldType::sym6: return std::vector<SymTensor3>{};
+    case FieldType::i64: return std::vector<std::int64_t>{};
+    case FieldType::i32: return std::vector<std::int32_t>{};
+  }
+  return std::vector<double>{};
+}
+}  // namespace
+
+Vec3 GhostTransform::apply_vector(const Vec3& v) const {
+  if (identity_rotation) return v;
+  return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
+          r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z,
+          r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z};
+}
+
+SymTensor3 GhostTransform::apply_tensor(const SymTensor3& s) const {
+  if (identity_rotation) return s;
+  const double m[3][3] = {{s.xx, s.xy, s.zx}, {s.xy, s.yy, s.yz}, {s.zx, s.yz, s.zz}};
+  double o[3][3] = {};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) o[i][j] += r[i][k] * m[k][l] * r[j][l];
+  return {o[0][0], o[1][1], o[2][2], o[0][1], o[1][2], o[2][0]};
+}
+
+GhostTransform GhostTransform::then(const GhostTransform& next) const {
+  GhostTransform out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      out.r[i][j] = 0;
+      for (int k = 0; k < 3; ++k) out.r[i][j] += next.r[i][k] * r[k][j];
+    }
+  out.t = next.apply_vector(t) + next.t;
+  out.identity_rotation = identity_rotation && next.identity_rotation;
+  return out;
+}
+
+GhostTransform GhostTransform::translation(const Vec3& t) {
+  GhostTransform g;
+  g.t = t;
+  return g;
+}
+
+GhostTransform GhostTransform::reflection(const Vec3& n, double offset) {
+  GhostTransform g;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) g.r[i][j] = (i == j ? 1.0 : 0.0) - 2.0 * n[i] * n[j];
+  g.t = (2.0 * offset) * n;
+  g.identity_rotation = false;
+  return g;
+}
+
+ParticleStore::ParticleStore() : enabled_(kFieldCount, false) {
+  cols_.reserve(kFieldCount);
+  for (int k = 0; k < kFieldCount; ++k) {
+    cols_.push_back(make_column(kFieldTable[k].type));
+    enabled_[k] = kFieldTable[k].presence == Presence::always;
+  }
+}
+
+void ParticleStore::enable(int field) {
+  if (enabled_[field]) return;
+  enabled_[field] = true;
+  std::visit([&](auto& v) { v.assign(n_total_, {}); }, cols_[field]);
+}
+
+void ParticleStore::resize_owned(std::size_t n) {
+  n_owned_ = n;
+  n_total_ = n;
+  for (int k = 0; k < kFieldCount; ++k)
+    if (enabled_[k]) std::visit([&](auto& v) { v.resize(n); }, cols_[k]);
+}
+
+void ParticleStore::resize_ghosts(std::size_t n_ghost) {
+  n_total_ = n_owned_ + n_ghost;
+  for (int k = 0; k < kFieldCount; ++k)
+    if (enabled_[k])
+      std::visit(
+          [&](auto& v) {
+            v.resize(n_owned_);
+            v.resize(n_total_);
+          },
+          cols_[k]);
+}
+
+void* ParticleStore::data(int field) {
+  return std::visit([](auto& v) -> void* { return v.data(); }, cols_[field]);
+}
+const void* ParticleStore::data(int field) const {
+  return std::visit([](const auto& v) -> const void* { return v.data(); }, cols_[field]);
+}
+
+void ParticleStore::permute_owned(std::span<const std::int32_t> perm) {
+  CSPH_REQUIRE(perm.size() == n_owned_, "permutation size must equal the owned count");
+  for (int k = 0; k < kFieldCount; ++k) {
+    if (!enabled_[k]) continue;
+    std::visit(
+        [&](auto& v) {
+          std::remove_reference_t<decltype(v)> out(n_owned_);
+          for (std::size_t i = 0; i < n_owned_; ++i) out[i] = v[perm[i]];
+          v.swap(out);
+        },
+        cols_[k]);
+  }
+  n_total_ = n_owned_;
+}
+
+void ParticleStore::compact_owned(std::span<const std::uint8_t> keep) {
+  CSPH_REQUIRE(keep.size() >= n_owned_, "keep mask too short");
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < n_owned_; ++i) n += keep[i] ? 1 : 0;
+  for (int k = 0; k < kFieldCount; ++k) {
+    if (!enabled_[k]) continue;
+    std::visit(
+        [&](auto& v) {
+          std::size_t w = 0;
+          for (std::size_t i = 0; i < n_owned_; ++i)
+            if (keep[i]) v[w++] = v[i];
+          v.resize(n);
+        },
+        cols_[k]);
+  }
+  n_owned_ = n;
+  n_total_ = n;
+}
+
+void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
+                                std::span<const GhostTransform> transform,
+                                std::span<const std::int32_t> transform_index) {
+  const std::size_t ng = source.size();
+  CSPH_REQUIRE(n_total_ == n_owned_ + ng, "ghost section does not match the halo plan");
+  for (int k = 0; k < kFieldCount; ++k) {
+    if (!enabled_[k] || !kFieldTable[k].halo) continue;
+    const bool is_pos = kFieldTable[k].is_position;
+    std::visit(
+        [&](auto& v) {
+          using T = typename std::remove_reference_t<decltype(v)>::value_type;
+#pragma omp parallel for schedule(static)
+          for (std::size_t g = 0; g < ng; ++g) {
+            const T& s = v[source[g]];
+            const GhostTransform& tr = transform[transform_index[g]];
+            if constexpr (std::is_same_v<T, Vec3>) {
+              v[n_owned_ + g] = is_pos ? tr.apply_point(s) : tr.apply_vector(s);
+            } else if constexpr (std::is_same_v<T, SymTensor3>) {
+              v[n_owned_ + g] = tr.apply_tensor(s);
+            } else {
+              v[n_owned_ + g] = s;
+            }
+          }
+        },
+        cols_[k]);
+  }
+}
+
+std::size_t ParticleStore::bytes_per_particle() const {
+  std::size_t b = 0;
+  for (int k = 0; k < kFieldCount; ++k)
+    if (enabled_[k]) b += element_bytes(kFieldTable[k].type);
+  return b;
+}
+
+std::size_t ParticleStore::capacity_bytes() const {
+  std::size_t b = 0;
+  for (int k = 0; k < kFieldCount; ++k)
+    b += std::visit([](const auto& v) { return v.capacity() * sizeof(v[0]); }, cols_[k]);
+  return b;
+}
+
+}  // namespace csph
