@@ -54,6 +54,11 @@ inline constexpr FieldSpec table[] = {
   {"hugoniot_slope",      "1",      f64,  derived, always,    true,  false, false, "slope s of Us = c + s up used by the Dukowicz solver"},
   {"smoothing_length",    "mm",     f64,  derived, always,    true,  true,  false, "smoothing length h (kernel support 2h)"},
   {"temperature",         "K",      f64,  derived, on_demand, false, true,  false, "temperature, where the EOS defines one"},
+  {"deviatoric_stress",   "GPa",    sym6, evolved, on_demand, true,  true,  false, "deviatoric stress S (xx yy zz xy yz zx), sigma = -p I + S"},
+  {"equivalent_stress",   "GPa",    f64,  derived, on_demand, false, true,  false, "von Mises equivalent stress sqrt(3/2 S:S)"},
+  {"plastic_strain",      "1",      f64,  evolved, on_demand, false, true,  false, "equivalent plastic strain"},
+  {"damage",              "1",      f64,  evolved, on_demand, true,  true,  false, "damage D in [0, 1]"},
+  {"reaction_progress",   "1",      f64,  evolved, on_demand, true,  true,  false, "explosive product mass fraction lambda in [0, 1]"},
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, false, "de/dt from the pair loop"},
@@ -111,6 +116,11 @@ inline constexpr auto sound_speed = field<double>("sound_speed");
 inline constexpr auto hugoniot_slope = field<double>("hugoniot_slope");
 inline constexpr auto smoothing_length = field<double>("smoothing_length");
 inline constexpr auto temperature = field<double>("temperature");
+inline constexpr auto deviatoric_stress = field<SymTensor3>("deviatoric_stress");
+inline constexpr auto equivalent_stress = field<double>("equivalent_stress");
+inline constexpr auto plastic_strain = field<double>("plastic_strain");
+inline constexpr auto damage = field<double>("damage");
+inline constexpr auto reaction_progress = field<double>("reaction_progress");
 inline constexpr auto acceleration = field<Vec3>("acceleration");
 inline constexpr auto density_rate = field<double>("density_rate");
 inline constexpr auto energy_rate = field<double>("energy_rate");
