@@ -1,1 +1,135 @@
-int main() { return 0; }
+// The csph command (design.md section 4): run, check, restart, materials, analyze.
+// Exit status: 0 done; 1 bad input (nothing run); 2 runtime failure; 3 interrupted.
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "csph/io/deck.hpp"
+#include "csph/materials/eos.hpp"
+#include "csph/materials/library.hpp"
+#include "csph/setup/estimate.hpp"
+#include "csph/simulation/simulation.hpp"
+#include "csph/version.hpp"
+
+namespace fs = std::filesystem;
+using namespace csph;
+
+namespace {
+
+int status_code(RunStatus s) {
+  switch (s) {
+    case RunStatus::completed: return 0;
+    case RunStatus::failed: return 2;
+    case RunStatus::interrupted: return 3;
+  }
+  return 2;
+}
+
+void print_materials() {
+  fmt::print("EOS models (materials.NAME.eos):\n");
+  for (const auto& e : eos_registry()) {
+    fmt::print("  {:<16} {}  [{}]\n", e.name, e.description, e.reference);
+    for (const auto& p : e.params)
+      fmt::print("      {:<14} {:<8} {}{}\n", p.name, p.unit, p.description,
+                 p.default_value ? fmt::format(" (default {})", *p.default_value) : " (required)");
+  }
+  fmt::print("\nLibrary sets (materials.NAME.library):\n");
+  for (const auto& s : material_library()) {
+    std::string ps;
+    for (const auto& [k, v] : s.params) ps += fmt::format(" {}={}", k, v);
+    fmt::print("  {:<16} {} ({}):{}\n      source: {}\n", s.name, s.description, s.eos, ps, s.source);
+  }
+}
+
+void check_memory(const SimulationConfig& cfg) {
+  const std::size_t n = estimate_particle_count(cfg.bodies);
+  const std::size_t need = n * 700;  // fields + neighbour list + per-thread buffers, measured ~500
+  const std::size_t have = available_memory_bytes();
+  if (have > 0 && need > have)
+    throw InputError(fmt::format(
+        "{}: the bodies make about {} particles, needing about {:.1f} GiB; this machine has {:.1f} "
+        "GiB available. Increase the spacing.",
+        cfg.deck_path, n, need / 1073741824.0, have / 1073741824.0));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{fmt::format("csph {}: 3-D contact-SPH shock physics", build::version)};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", fmt::format("csph {} (git {})", build::version, build::git));
+
+  std::string deck, out, ckpt;
+  std::vector<std::string> sets;
+  int threads = 0;
+
+  auto* run = app.add_subcommand("run", "run a deck");
+  run->add_option("deck", deck, "deck file (TOML)")->required();
+  run->add_option("-o,--output", out, "run directory (default: runs/<deck name>)");
+  run->add_option("--set", sets, "override a deck key: key.path=value")->take_all();
+  run->add_option("--threads", threads, "OpenMP threads (default: all)");
+
+  auto* check = app.add_subcommand("check", "parse and validate a deck, print the resolved deck");
+  check->add_option("deck", deck, "deck file (TOML)")->required();
+  check->add_option("--set", sets, "override a deck key: key.path=value")->take_all();
+
+  auto* restart = app.add_subcommand("restart", "continue a run from a checkpoint");
+  restart->add_option("checkpoint", ckpt, "checkpoint file (DIR/checkpoints/ckpt_NNNNNN.h5)")->required();
+  restart->add_option("-o,--output", out, "run directory (default: the checkpoint's)");
+  restart->add_option("--set", sets, "override a deck key: key.path=value")->take_all();
+  restart->add_option("--threads", threads, "OpenMP threads (default: all)");
+
+  app.add_subcommand("materials", "list models and library parameter sets, with sources");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+
+  try {
+    if (app.got_subcommand("materials")) {
+      print_materials();
+      return 0;
+    }
+    if (threads > 0) omp_set_num_threads(threads);
+    if (app.got_subcommand("check")) {
+      const SimulationConfig cfg = load_deck(deck, sets);
+      fmt::print("{}", cfg.resolved_toml);
+      fmt::print(stderr, "{}: ok, about {} particles\n", deck, estimate_particle_count(cfg.bodies));
+      return 0;
+    }
+    if (app.got_subcommand("run")) {
+      SimulationConfig cfg = load_deck(deck, sets);
+      if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
+      check_memory(cfg);
+      if (out.empty()) out = (fs::path("runs") / fs::path(deck).stem()).string();
+      Simulation sim(std::move(cfg));
+      sim.initialize();
+      return status_code(sim.run(out));
+    }
+    if (app.got_subcommand("restart")) {
+      if (!fs::exists(ckpt)) throw InputError(fmt::format("checkpoint '{}' does not exist", ckpt));
+      const std::string deck_text = read_deck_from_file(ckpt);
+      SimulationConfig cfg = parse_deck(deck_text, ckpt + ":deck", sets);
+      if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
+      if (out.empty()) out = fs::path(ckpt).parent_path().parent_path().string();
+      Simulation sim(std::move(cfg));
+      sim.initialize_from_checkpoint(ckpt);
+      return status_code(sim.run(out));
+    }
+  } catch (const InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  } catch (const RuntimeFailure& e) {
+    fmt::print(stderr, "runtime failure: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "internal error: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}

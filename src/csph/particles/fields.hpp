@@ -65,6 +65,8 @@ inline constexpr FieldSpec table[] = {
   {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, false, "largest pair signal speed, for the time-step vote"},
   {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, false, "v at the half step (integrator)"},
   {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, false, "rho at the half step (integrator)"},
+  {"position_build",      "mm",     vec3, scratch, always,    false, false, false, "position at the last neighbour-list build"},
+  {"smoothing_length_build", "mm",  f64,  scratch, always,    false, false, false, "h at the last neighbour-list build"},
   {"energy_half",         "MJ/kg",  f64,  scratch, always,    false, false, false, "e at the half step (integrator)"},
 };
 // clang-format on
@@ -127,6 +129,8 @@ inline constexpr auto energy_rate = field<double>("energy_rate");
 inline constexpr auto signal_speed = field<double>("signal_speed");
 inline constexpr auto velocity_half = field<Vec3>("velocity_half");
 inline constexpr auto density_half = field<double>("density_half");
+inline constexpr auto position_build = field<Vec3>("position_build");
+inline constexpr auto smoothing_length_build = field<double>("smoothing_length_build");
 inline constexpr auto energy_half = field<double>("energy_half");
 }  // namespace F
 

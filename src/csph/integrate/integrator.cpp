@@ -1,0 +1,87 @@
+#include "csph/integrate/integrator.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace csph {
+
+void update_smoothing_length(ParticleStore& ps, double h_factor) {
+  const auto m = ps[F::mass];
+  const auto rho = ps[F::density];
+  auto h = ps[F::smoothing_length];
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) h[i] = h_factor * std::cbrt(m[i] / rho[i]);
+}
+
+void kick_drift_predict(ParticleStore& ps, double dt, const IntegratorOptions& opt) {
+  auto x = ps[F::position];
+  auto v = ps[F::velocity];
+  auto rho = ps[F::density];
+  auto e = ps[F::specific_energy];
+  const auto a = ps[F::acceleration];
+  const auto drho = ps[F::density_rate];
+  const auto de = ps[F::energy_rate];
+  auto vh = ps[F::velocity_half];
+  auto rh = ps[F::density_half];
+  auto eh = ps[F::energy_half];
+  const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    vh[i] = v[i] + hdt * a[i];
+    rh[i] = pade_density(rho[i], drho[i], hdt);
+    eh[i] = e[i] + hdt * de[i];
+    x[i] += dt * vh[i];
+    v[i] = vh[i] + hdt * a[i];
+    rho[i] = pade_density(rh[i], drho[i], hdt);
+    e[i] = eh[i] + hdt * de[i];
+  }
+  update_smoothing_length(ps, opt.h_factor);
+}
+
+void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt) {
+  auto v = ps[F::velocity];
+  auto rho = ps[F::density];
+  auto e = ps[F::specific_energy];
+  const auto a = ps[F::acceleration];
+  const auto drho = ps[F::density_rate];
+  const auto de = ps[F::energy_rate];
+  const auto vh = ps[F::velocity_half];
+  const auto rh = ps[F::density_half];
+  const auto eh = ps[F::energy_half];
+  const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    v[i] = vh[i] + hdt * a[i];
+    rho[i] = pade_density(rh[i], drho[i], hdt);
+    e[i] = eh[i] + hdt * de[i];
+  }
+  update_smoothing_length(ps, opt.h_factor);
+}
+
+DtVote vote_time_step(const ParticleStore& ps, const IntegratorOptions& opt, double dt_prev) {
+  const auto h = ps[F::smoothing_length];
+  const auto vs = ps[F::signal_speed];
+  const auto rho = ps[F::density];
+  const auto drho = ps[F::density_rate];
+  const auto id = ps[F::id];
+  const double inf = std::numeric_limits<double>::infinity();
+  double best_cfl = inf, best_rho = inf;
+  std::size_t i_cfl = 0, i_rho = 0;
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    if (vs[i] > 0) {
+      const double t = opt.cfl * h[i] / vs[i];
+      if (t < best_cfl) best_cfl = t, i_cfl = i;
+    }
+    if (drho[i] != 0) {
+      const double t = opt.density_change * rho[i] / std::abs(drho[i]);
+      if (t < best_rho) best_rho = t, i_rho = i;
+    }
+  }
+  DtVote v{opt.dt_max, "dt_max", -1};
+  if (best_cfl < v.dt) v = {best_cfl, "cfl", id.empty() ? -1 : id[i_cfl]};
+  if (best_rho < v.dt) v = {best_rho, "density", id.empty() ? -1 : id[i_rho]};
+  if (dt_prev > 0 && opt.dt_growth * dt_prev < v.dt) v = {opt.dt_growth * dt_prev, "growth", -1};
+  return v;
+}
+
+}  // namespace csph

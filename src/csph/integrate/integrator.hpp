@@ -1,0 +1,48 @@
+#pragma once
+// REFERENCES: physics-notes.md section 5 (Pade density update, predictor-velocity pitfall, time
+// step); docs/equations.md (E40-E44) and docs/architecture.md (time integration).
+// Kick-drift-kick with one pair evaluation per step. Velocity, density and specific energy are
+// advanced by the trapezoidal rule from the rates at the start and at the end of the step; the
+// end-of-step rates are evaluated at the predicted state (PEC), and positions drift with the
+// half-step velocity (second order in time).
+//   kick:    q_half = q^n + dt/2 qdot^n                   (q = v, e; rho by E40)
+//   drift:   x^{n+1} = x^n + dt v_half
+//   predict: q~ = q_half + dt/2 qdot^n ; h = eta (m/rho~)^(1/3)
+//   [materials, halo, pair loop at the predicted state -> qdot^{n+1}]
+//   correct: q^{n+1} = q_half + dt/2 qdot^{n+1}
+// Density uses the Pade(1,1) form rho' = rho (2 + eps)/(2 - eps), eps = (drho/dt / rho) dt (E40),
+// which keeps rho positive for |eps| < 2.
+#include <string>
+
+#include "csph/particles/store.hpp"
+
+namespace csph {
+
+struct IntegratorOptions {
+  double cfl = 0.3;
+  double h_factor = 1.2;
+  double dt_max = 1e30;
+  double dt_growth = 1.25;
+  double density_change = 0.05;
+};
+
+struct DtVote {
+  double dt = 0;
+  std::string limiter;   // "cfl", "density", "growth", "dt_max", "output"
+  std::int64_t particle = -1;  // particle id of the limiting particle (-1 if none)
+};
+
+// Pade(1,1) density update over dt (E40).
+inline double pade_density(double rho, double rate, double dt) {
+  const double eps = rate / rho * dt;
+  return rho * (2.0 + eps) / (2.0 - eps);
+}
+
+void kick_drift_predict(ParticleStore& ps, double dt, const IntegratorOptions& opt);
+void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt);
+void update_smoothing_length(ParticleStore& ps, double h_factor);
+
+// Time-step vote over owned particles; dt_prev <= 0 disables the growth limit.
+DtVote vote_time_step(const ParticleStore& ps, const IntegratorOptions& opt, double dt_prev);
+
+}  // namespace csph

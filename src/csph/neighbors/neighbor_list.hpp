@@ -1,0 +1,33 @@
+#pragma once
+// Cell-grid neighbour search producing a half (Verlet) list: for every owned particle i, the
+// particles j with |x_i - x_j| < R_i + R_j, where j > i for owned j, or any ghost j. Each
+// interacting pair therefore appears exactly once, on the side of an owned particle.
+// Cells are the occupied cells of a uniform grid of edge max_k 2 R_k, kept as a sorted key array,
+// so memory is O(N) however sparse the particles are (fragments, removed gas).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "csph/core/vec3.hpp"
+
+namespace csph {
+
+struct NeighborList {
+  std::vector<std::int64_t> offsets;  // n_owned + 1
+  std::vector<std::int32_t> index;    // neighbour indices, grouped by owned particle
+  std::size_t n_owned = 0;
+  std::size_t pairs() const { return index.size(); }
+};
+
+// Cell key of each particle for the grid of edge `cell` anchored at `lo` (spatial sort order).
+std::uint64_t cell_key(const Vec3& x, const Vec3& lo, double cell);
+
+// positions: owned then ghosts (size n_total); radius: per-particle search radius R_k.
+void build_neighbor_list(std::span<const Vec3> positions, std::span<const double> radius,
+                         std::size_t n_owned, NeighborList& out);
+
+// O(N^2) reference for tests (same pair set and the same half-list rule).
+void brute_force_neighbor_list(std::span<const Vec3> positions, std::span<const double> radius,
+                               std::size_t n_owned, NeighborList& out);
+
+}  // namespace csph

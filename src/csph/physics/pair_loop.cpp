@@ -1,0 +1,120 @@
+#include "csph/physics/pair_loop.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+
+namespace csph {
+
+namespace {
+
+template <class Kernel, class Solver>
+PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws, Solver solve) {
+  const std::size_t n = ps.n_owned();
+  const auto x = ps[F::position];
+  const auto v = ps[F::velocity];
+  const auto m = ps[F::mass];
+  const auto rho = ps[F::density];
+  const auto p = ps[F::pressure];
+  const auto c = ps[F::sound_speed];
+  const auto s = ps[F::hugoniot_slope];
+  const auto h = ps[F::smoothing_length];
+
+  const int nt = omp_get_max_threads();
+  ws.buf.resize(static_cast<std::size_t>(nt));
+  std::int64_t npairs = 0;
+
+#pragma omp parallel reduction(+ : npairs)
+  {
+    const int t = omp_get_thread_num();
+    std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
+    b.assign(6 * n, 0.0);
+    // Layout per particle: ax ay az drho de vsig.
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 xi = x[i], vi = v[i];
+      const double rhoi = rho[i], hi = h[i], mi = m[i];
+      double* bi = &b[6 * i];
+      for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+        const Vec3 d = x[j] - xi;
+        const double r2 = norm2(d);
+        const double hij = 0.5 * (hi + h[j]);
+        const double supp = kernels::kSupport * hij;
+        if (r2 >= supp * supp) continue;
+        ++npairs;
+        const double r = std::sqrt(r2);
+        const Vec3 e = (1.0 / r) * d;
+        const double gw = -Kernel::grad(r, hij);
+        const double ul = dot(vi, e), ur = dot(v[j], e);
+        const contact::Star st = solve(contact::Side{rhoi, ul, p[i], c[i], s[i]},
+                                       contact::Side{rho[j], ur, p[j], c[j], s[j]});
+        const double f = 2.0 * gw / (rhoi * rho[j]);
+        const double fp = st.p * f;
+        const double vsig = std::max(c[i], c[j]) + std::max(s[i], s[j]) * std::max(0.0, ul - ur);
+        // particle i
+        const double mj = m[j];
+        bi[0] -= mj * fp * e.x;
+        bi[1] -= mj * fp * e.y;
+        bi[2] -= mj * fp * e.z;
+        bi[3] += mj * (ul - st.u) * f * rhoi * rhoi;
+        bi[4] += mj * fp * (ul - st.u);
+        bi[5] = std::max(bi[5], vsig);
+        if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
+          double* bj = &b[6 * j];
+          bj[0] += mi * fp * e.x;
+          bj[1] += mi * fp * e.y;
+          bj[2] += mi * fp * e.z;
+          bj[3] += mi * (st.u - ur) * f * rho[j] * rho[j];
+          bj[4] += mi * fp * (st.u - ur);
+          bj[5] = std::max(bj[5], vsig);
+        }
+      }
+    }
+  }
+
+  auto a = ps[F::acceleration];
+  auto drho = ps[F::density_rate];
+  auto de = ps[F::energy_rate];
+  auto vs = ps[F::signal_speed];
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 ai{};
+    double dr = 0, dee = 0, vm = c[i];
+    for (int t = 0; t < nt; ++t) {
+      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * i];
+      ai += Vec3{bi[0], bi[1], bi[2]};
+      dr += bi[3];
+      dee += bi[4];
+      vm = std::max(vm, bi[5]);
+    }
+    a[i] = ai;
+    drho[i] = dr;
+    de[i] = dee;
+    vs[i] = vm;
+  }
+  return {npairs};
+}
+
+template <class Kernel>
+PairStats with_kernel(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
+                      PairWorkspace& ws) {
+  if (opt.solver == contact::SolverKind::acoustic)
+    return pair_rates<Kernel>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+      return contact::acoustic(l, r);
+    });
+  return pair_rates<Kernel>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+    return contact::dukowicz(l, r);
+  });
+}
+
+}  // namespace
+
+PairStats compute_pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
+                             PairWorkspace& ws) {
+  if (opt.kernel == kernels::KernelKind::cubic_spline)
+    return with_kernel<kernels::CubicSpline>(ps, nl, opt, ws);
+  return with_kernel<kernels::WendlandC2>(ps, nl, opt, ws);
+}
+
+}  // namespace csph

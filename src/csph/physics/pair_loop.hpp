@@ -1,0 +1,39 @@
+#pragma once
+// REFERENCES: physics-notes.md section 2 (contact-SPH equations, pair notation, conservation);
+// Parshikov & Medin, J. Comput. Phys. 180, 358 (2002); docs/equations.md (E30-E33).
+// For every pair (i, j) of the half list, with e = (x_j - x_i)/r, gW = |dW/dr(r, h_ij)|,
+// h_ij = (h_i + h_j)/2 and the contact solution (u*, P*) of the 1-D Riemann problem along e:
+//   drho_i/dt += 2 rho_i (m_j/rho_j) (u_L - u*) gW                        (E30)
+//   dv_i/dt   += -2 m_j P*/(rho_i rho_j) gW e                             (E31)
+//   de_i/dt   += 2 m_j P*/(rho_i rho_j) (u_L - u*) gW                     (E32)
+// and the mirrored terms for j, so momentum and energy are conserved pair by pair.
+#include <cstdint>
+
+#include "csph/contact/riemann.hpp"
+#include "csph/kernels/kernels.hpp"
+#include "csph/neighbors/neighbor_list.hpp"
+#include "csph/particles/store.hpp"
+
+namespace csph {
+
+struct PairOptions {
+  kernels::KernelKind kernel = kernels::KernelKind::wendland_c2;
+  contact::SolverKind solver = contact::SolverKind::dukowicz;
+};
+
+struct PairStats {
+  std::int64_t interacting_pairs = 0;  // pairs inside the kernel support this evaluation
+};
+
+// Per-thread accumulation buffers, kept between calls to avoid reallocation.
+struct PairWorkspace {
+  std::vector<std::vector<double>> buf;  // per thread: 6 doubles per owned particle
+};
+
+// Computes acceleration, density_rate, energy_rate and signal_speed for the owned particles from
+// the cached state of owned and ghost particles. Reads: position, velocity, mass, density,
+// pressure, sound_speed, hugoniot_slope, smoothing_length.
+PairStats compute_pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
+                             PairWorkspace& ws);
+
+}  // namespace csph

@@ -1,0 +1,37 @@
+#include "csph/setup/estimate.hpp"
+
+#include <fstream>
+#include <numbers>
+#include <string>
+
+namespace csph {
+
+double shape_volume(const ShapeSpec& s) {
+  const double pi = std::numbers::pi;
+  switch (s.kind) {
+    case ShapeSpec::Kind::box: return (s.hi.x - s.lo.x) * (s.hi.y - s.lo.y) * (s.hi.z - s.lo.z);
+    case ShapeSpec::Kind::sphere: return 4.0 / 3.0 * pi * s.radius * s.radius * s.radius;
+    case ShapeSpec::Kind::spherical_shell:
+      return 4.0 / 3.0 * pi * (s.outer * s.outer * s.outer - s.inner * s.inner * s.inner);
+    case ShapeSpec::Kind::cylinder: return pi * s.radius * s.radius * s.length;
+  }
+  return 0;
+}
+
+std::size_t estimate_particle_count(std::span<const BodySpec> bodies) {
+  double n = 0;
+  for (const auto& b : bodies) n += shape_volume(b.shape) / (b.spacing * b.spacing * b.spacing);
+  return static_cast<std::size_t>(n);
+}
+
+std::size_t available_memory_bytes() {
+  std::ifstream f("/proc/meminfo");
+  std::string key;
+  std::size_t kb = 0;
+  std::string unit;
+  while (f >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024;
+  return 0;
+}
+
+}  // namespace csph

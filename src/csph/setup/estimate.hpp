@@ -1,0 +1,15 @@
+#pragma once
+// Cheap estimates made before anything is allocated (a deck asking for more memory than the
+// machine has is a deck error).
+#include <cstddef>
+#include <span>
+
+#include "csph/setup/body.hpp"
+
+namespace csph {
+
+double shape_volume(const ShapeSpec& s);
+std::size_t estimate_particle_count(std::span<const BodySpec> bodies);
+std::size_t available_memory_bytes();  // MemAvailable from /proc/meminfo, 0 if unknown
+
+}  // namespace csph

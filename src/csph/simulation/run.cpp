@@ -1,0 +1,188 @@
+// The run driver: output schedule, checkpoints, signals, progress line, log and summary.
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <sstream>
+
+#include "csph/io/checkpoint.hpp"
+#include "csph/io/hdf5_file.hpp"
+#include "csph/io/snapshot.hpp"
+#include "csph/simulation/simulation.hpp"
+#include "csph/version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace csph {
+
+namespace {
+SnapshotMeta make_meta(const Simulation& s) {
+  SnapshotMeta m;
+  m.time = s.time();
+  m.step = s.steps();
+  for (const auto& mat : s.config().materials) m.material_names.push_back(mat.def.name);
+  m.deck_toml = s.config().resolved_toml;
+  return m;
+}
+}  // namespace
+
+void Simulation::log(const std::string& line) {
+  if (log_.is_open()) log_ << line << '\n' << std::flush;
+}
+
+void Simulation::open_run_dir(const std::string& dir, bool restarting) {
+  out_dir_ = dir;
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "snapshots", ec);
+  fs::create_directories(fs::path(dir) / "checkpoints", ec);
+  const fs::path probe = fs::path(dir) / ".csph_write_test";
+  {
+    std::ofstream t(probe);
+    if (ec || !t) throw InputError(fmt::format("output directory '{}' cannot be created or written", dir));
+  }
+  fs::remove(probe, ec);
+  log_.open(fs::path(dir) / "log.txt", restarting ? std::ios::app : std::ios::trunc);
+  { std::ofstream(fs::path(dir) / "used_deck.toml") << cfg_.resolved_toml; }
+  xdmf_ = std::make_unique<XdmfSeries>((fs::path(dir) / "snapshots.xdmf").string());
+  const fs::path pcsv = fs::path(dir) / "probes.csv";
+  if (restarting) {
+    xdmf_->load_existing(t_);
+    // Keep probe rows up to the checkpoint time; later ones are recomputed.
+    std::vector<std::string> keep;
+    std::ifstream in(pcsv);
+    for (std::string l; std::getline(in, l);)
+      if (keep.empty() || std::strtod(l.c_str(), nullptr) <= t_) keep.push_back(l);
+    in.close();
+    probes_csv_.open(pcsv, std::ios::trunc);
+    for (const auto& l : keep) probes_csv_ << l << '\n';
+    if (keep.empty() && !probes_.empty()) probes_csv_ << probes_.header() << '\n';
+  } else if (!probes_.empty()) {
+    probes_csv_.open(pcsv, std::ios::trunc);
+    probes_csv_ << probes_.header() << '\n';
+  }
+  log(fmt::format("csph {} (git {}), build: {}", build::version, build::git, build::flags));
+  log(fmt::format("deck: {}  title: {}", cfg_.deck_path, cfg_.meta.title));
+  log(fmt::format("threads: {}  ranks: 1  particles: {}  bytes/particle (fields): {}",
+                  omp_get_max_threads(), ps_.n_owned(), ps_.bytes_per_particle()));
+  for (std::size_t m = 0; m < cfg_.materials.size(); ++m)
+    log(fmt::format("material {} '{}': eos {} ({})", m, cfg_.materials[m].def.name,
+                    cfg_.materials[m].def.eos, cfg_.materials[m].def.source));
+  log(restarting ? fmt::format("restart at t = {} us, step {}", t_, step_) : "fresh start");
+}
+
+void Simulation::write_snapshot_now() {
+  static const int ph = timer_.phase("output");
+  PhaseTimer::Scope s(timer_, ph);
+  update_materials();  // p, c, T consistent with the corrected state
+  const std::string rel = fmt::format("snapshots/snap_{:06}.h5", snapshot_index_);
+  write_snapshot((fs::path(out_dir_) / rel).string(), ps_, make_meta(*this));
+  xdmf_->add(rel, t_, ps_.n_owned(), ps_);
+  xdmf_->write();
+  ++snapshot_index_;
+  log(fmt::format("snapshot {} at t = {:.6g} us (step {})", rel, t_, step_));
+}
+
+void Simulation::write_checkpoint_file(const std::string& path) {
+  CheckpointState st;
+  st.scalars = {{"time", t_},
+                {"dt", dt_},
+                {"dt_vote_prev", dt_vote_prev_},
+                {"next_every", next_every_},
+                {"next_ckpt_time", next_ckpt_time_},
+                {"initial_mass", initial_.mass},
+                {"initial_px", initial_.momentum.x},
+                {"initial_py", initial_.momentum.y},
+                {"initial_pz", initial_.momentum.z},
+                {"initial_kinetic", initial_.kinetic},
+                {"initial_internal", initial_.internal},
+                {"removed_mass", removed_.removed.mass},
+                {"removed_px", removed_.removed.momentum.x},
+                {"removed_py", removed_.removed.momentum.y},
+                {"removed_pz", removed_.removed.momentum.z},
+                {"removed_kinetic", removed_.removed.kinetic},
+                {"removed_internal", removed_.removed.internal}};
+  st.integers = {{"step", step_},
+                 {"snapshot_index", static_cast<std::int64_t>(snapshot_index_)},
+                 {"next_time_index", static_cast<std::int64_t>(next_time_index_)},
+                 {"particles_initial", static_cast<std::int64_t>(particles_initial_)},
+                 {"removed_count", removed_.count},
+                 {"pairs_total", pairs_total_},
+                 {"threads", omp_get_max_threads()}};
+  st.strings = {{"probes", probes_.save_state()}, {"vote_limiter", vote_.limiter}};
+  write_checkpoint(path, ps_, make_meta(*this), st);
+  // The restarted run rebuilds its neighbour list at its first step; so does this one, so that
+  // both continue identically (bitwise on the same thread count).
+  force_rebuild_ = true;
+  last_checkpoint_ = path;
+}
+
+void Simulation::initialize_from_checkpoint(const std::string& path) {
+  LoadedCheckpoint ck = read_checkpoint(path, ps_);
+  const auto& s = ck.state.scalars;
+  const auto& n = ck.state.integers;
+  auto S = [&](const char* k) {
+    auto it = s.find(k);
+    if (it == s.end()) throw InputError(fmt::format("{}: checkpoint lacks state '{}'", path, k));
+    return it->second;
+  };
+  auto I = [&](const char* k) {
+    auto it = n.find(k);
+    if (it == n.end()) throw InputError(fmt::format("{}: checkpoint lacks state '{}'", path, k));
+    return it->second;
+  };
+  t_ = S("time");
+  dt_ = S("dt");
+  dt_vote_prev_ = S("dt_vote_prev");
+  next_every_ = S("next_every");
+  next_ckpt_time_ = S("next_ckpt_time");
+  initial_ = {S("initial_mass"), {S("initial_px"), S("initial_py"), S("initial_pz")},
+              S("initial_kinetic"), S("initial_internal")};
+  removed_.removed = {S("removed_mass"), {S("removed_px"), S("removed_py"), S("removed_pz")},
+                      S("removed_kinetic"), S("removed_internal")};
+  step_ = I("step");
+  snapshot_index_ = static_cast<std::size_t>(I("snapshot_index"));
+  next_time_index_ = static_cast<std::size_t>(I("next_time_index"));
+  particles_initial_ = static_cast<std::size_t>(I("particles_initial"));
+  removed_.count = I("removed_count");
+  pairs_total_ = I("pairs_total");
+  if (I("threads") != omp_get_max_threads())
+    log(fmt::format("note: checkpoint written with {} threads, running with {}: the continuation "
+                    "is not bitwise identical", I("threads"), omp_get_max_threads()));
+  for (const auto& m : materials_)
+    for (int f : m->required_fields()) ps_.enable(f);
+  std::vector<ProbeDef> defs;
+  for (const auto& p : cfg_.probes) {
+    ProbeDef d{p.name, p.position, {}, p.every};
+    for (const auto& f : p.fields) d.fields.push_back(find_field(f));
+    defs.push_back(std::move(d));
+  }
+  probes_.init(std::move(defs), ps_);
+  if (auto it = ck.state.strings.find("probes"); it != ck.state.strings.end()) probes_.load_state(it->second);
+  vote_.dt = dt_;
+  force_rebuild_ = true;
+}
+
+double Simulation::next_output_time() const {
+  double t = cfg_.run.t_end;
+  const auto& o = cfg_.output;
+  if (next_time_index_ < o.snapshot_times.size()) t = std::min(t, o.snapshot_times[next_time_index_]);
+  if (o.snapshot_every > 0) t = std::min(t, next_every_);
+  if (o.checkpoint_every > 0) t = std::min(t, next_ckpt_time_);
+  return t;
+}
+
+std::string read_deck_from_file(const std::string& h5_path) {
+  const h5::File f = h5::File::open_read(h5_path);
+  if (!f.has_attr(f.root(), "deck"))
+    throw InputError(fmt::format("{}: not a csph snapshot or checkpoint (no deck attribute)", h5_path));
+  return f.read_attr_string(f.root(), "deck");
+}
+
+
+}  // namespace csph

@@ -1,0 +1,188 @@
+// Simulation::run: the loop over steps with output, checkpoints, progress and signals.
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "csph/simulation/simulation.hpp"
+#include "csph/version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace csph {
+
+namespace {
+std::atomic<int> g_signal{0};
+extern "C" void csph_on_signal(int sig) { g_signal.store(sig); }
+
+std::string hms(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  if (t >= 3600) return fmt::format("{}h{:02}m", t / 3600, (t / 60) % 60);
+  if (t >= 60) return fmt::format("{}m{:02}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+std::size_t peak_rss_bytes() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<std::size_t>(ru.ru_maxrss) * 1024;
+}
+}  // namespace
+
+RunStatus Simulation::run(const std::string& out_dir) {
+  const bool restarting = step_ > 0 || t_ > 0;
+  open_run_dir(out_dir, restarting);
+  g_signal.store(0);
+  auto old_int = std::signal(SIGINT, csph_on_signal);
+  auto old_term = std::signal(SIGTERM, csph_on_signal);
+  const auto& o = cfg_.output;
+  const double t_end = cfg_.run.t_end;
+  const double eps_t = 1e-12 * std::max(1.0, t_end);
+  if (!restarting) {
+    next_every_ = o.snapshot_every > 0 ? 0.0 : 0.0;
+    next_ckpt_time_ = o.checkpoint_every > 0 ? o.checkpoint_every : 0.0;
+    while (next_time_index_ < o.snapshot_times.size() && o.snapshot_times[next_time_index_] <= eps_t) {
+      ++next_time_index_;
+    }
+    write_snapshot_now();  // initial state
+    if (o.snapshot_every > 0) next_every_ = o.snapshot_every;
+    if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_, true);
+  }
+  wall_start_ = wall_seconds();
+  double last_progress = wall_start_, last_ckpt_wall = wall_start_;
+  const std::int64_t step0 = step_;
+  const bool tty = isatty(2);
+  RunStatus status = RunStatus::completed;
+  std::string message;
+  auto checkpoint = [&]() {
+    static const int ph = timer_.phase("output");
+    PhaseTimer::Scope s(timer_, ph);
+    const std::string p = (fs::path(out_dir_) / "checkpoints" / fmt::format("ckpt_{:06}.h5", step_)).string();
+    write_checkpoint_file(p);
+    log(fmt::format("checkpoint {} at t = {:.6g} us (step {})", p, t_, step_));
+    last_ckpt_wall = wall_seconds();
+  };
+  try {
+    while (t_ < t_end - eps_t) {
+      if (cfg_.run.max_steps > 0 && step_ - step0 >= cfg_.run.max_steps) {
+        message = fmt::format("stopped at max_steps = {}", cfg_.run.max_steps);
+        break;
+      }
+      const double t_next = next_output_time();
+      if (t_ + dt_ > t_next - eps_t) {
+        dt_ = t_next - t_;
+        vote_.limiter = "output";
+      }
+      step();
+      particle_steps_ += static_cast<std::int64_t>(ps_.n_owned());
+      if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_);
+      bool snap = false;
+      while (next_time_index_ < o.snapshot_times.size() && o.snapshot_times[next_time_index_] <= t_ + eps_t) {
+        ++next_time_index_;
+        snap = true;
+      }
+      if (o.snapshot_every > 0 && t_ >= next_every_ - eps_t) {
+        snap = true;
+        while (next_every_ <= t_ + eps_t) next_every_ += o.snapshot_every;
+      }
+      if (o.final_snapshot && t_ >= t_end - eps_t) snap = true;
+      if (snap) write_snapshot_now();
+      const double now = wall_seconds();
+      bool ckpt = false;
+      if (o.checkpoint_every > 0 && t_ >= next_ckpt_time_ - eps_t) {
+        ckpt = true;
+        while (next_ckpt_time_ <= t_ + eps_t) next_ckpt_time_ += o.checkpoint_every;
+      }
+      if (o.checkpoint_every_minutes > 0 && now - last_ckpt_wall > 60.0 * o.checkpoint_every_minutes) ckpt = true;
+      if (ckpt && t_ < t_end - eps_t) checkpoint();
+      if (now - last_progress >= o.progress_every_seconds || t_ >= t_end - eps_t) {
+        last_progress = now;
+        const double el = now - wall_start_;
+        const double rate = el > 0 ? static_cast<double>(particle_steps_) / el : 0;
+        const double eta = t_ > 0 ? el * (t_end - t_) / std::max(t_ - 0.0, 1e-300) : 0;
+        const std::string line = fmt::format(
+            "step {:>8}  t {:.4g}/{:.4g} us  dt {:.3e} ({})  N {}  ETA {}  {:.3g} particle-steps/s",
+            step_, t_, t_end, dt_, vote_.limiter, ps_.n_owned(), hms(restarting ? 0 : eta), rate);
+        if (tty) fmt::print(stderr, "\r{}   ", line);
+        else fmt::print(stderr, "{}\n", line);
+        log(line);
+      }
+      if (g_signal.load() != 0) {
+        checkpoint();
+        status = RunStatus::interrupted;
+        message = fmt::format("interrupted by signal {} at t = {:.6g} us; checkpoint {}",
+                              g_signal.load(), t_, last_checkpoint_);
+        break;
+      }
+    }
+  } catch (const RuntimeFailure& e) {
+    status = RunStatus::failed;
+    message = e.what();
+    if (!last_checkpoint_.empty()) message += fmt::format(" (last checkpoint: {})", last_checkpoint_);
+  }
+  if (tty) fmt::print(stderr, "\n");
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  wall_run_ = wall_seconds() - wall_start_;
+  if (!message.empty()) {
+    log(message);
+    fmt::print(stderr, "{}\n", message);
+  }
+  log(fmt::format("finished: status {}, t = {:.6g} us, {} steps, {:.3g} s wall",
+                  status == RunStatus::completed ? "completed"
+                  : status == RunStatus::interrupted ? "interrupted" : "failed",
+                  t_, step_, wall_run_));
+  write_summary(status, message);
+  return status;
+}
+
+void Simulation::write_summary(RunStatus st, const std::string& message) const {
+  using nlohmann::json;
+  const Totals now = compute_totals(ps_);
+  const Totals& r = removed_.removed;
+  const double m0 = initial_.mass;
+  const double e0 = initial_.energy();
+  const double escale = std::max(std::abs(e0), 1e-300);
+  json j;
+  j["csph_version"] = build::version;
+  j["git"] = build::git;
+  j["deck"] = cfg_.deck_path;
+  j["title"] = cfg_.meta.title;
+  j["status"] = st == RunStatus::completed ? "completed" : st == RunStatus::interrupted ? "interrupted" : "failed";
+  if (!message.empty()) j["message"] = message;
+  j["t"] = t_;
+  j["t_end"] = cfg_.run.t_end;
+  j["steps"] = step_;
+  j["particles_initial"] = particles_initial_;
+  j["particles_final"] = ps_.n_owned();
+  j["particles_removed"] = removed_.count;
+  j["threads"] = omp_get_max_threads();
+  j["ranks"] = 1;
+  j["wall_seconds"] = wall_run_;
+  j["particle_steps_per_second"] = wall_run_ > 0 ? static_cast<double>(particle_steps_) / wall_run_ : 0.0;
+  j["neighbour_rebuilds"] = rebuilds_;
+  j["interacting_pairs_total"] = pairs_total_;
+  json ph;
+  for (std::size_t k = 0; k < timer_.names().size(); ++k) ph[timer_.names()[k]] = timer_.seconds()[k];
+  j["phase_seconds"] = ph;
+  json c;
+  c["mass_relative_error"] = std::abs(now.mass + r.mass - m0) / m0;
+  c["momentum_abs_change"] = norm(now.momentum + r.momentum - initial_.momentum);
+  c["energy_relative_error"] = std::abs(now.energy() + r.energy() - e0) / escale;
+  c["energy_initial"] = e0;
+  c["energy_final"] = now.energy();
+  c["energy_removed"] = r.energy();
+  j["conservation"] = c;
+  j["memory_peak_bytes"] = peak_rss_bytes();
+  j["bytes_per_particle_fields"] = ps_.bytes_per_particle();
+  std::ofstream(fs::path(out_dir_) / "summary.json") << j.dump(2) << '\n';
+}
+
+}  // namespace csph

@@ -1,0 +1,206 @@
+#include "csph/simulation/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "csph/io/checkpoint.hpp"
+#include "csph/physics/ghosts.hpp"
+#include "csph/setup/fill.hpp"
+
+namespace csph {
+
+Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
+  pair_opt_.kernel = cfg_.run.kernel == "cubic_spline" ? kernels::KernelKind::cubic_spline
+                                                        : kernels::KernelKind::wendland_c2;
+  pair_opt_.solver = cfg_.run.riemann == "acoustic" ? contact::SolverKind::acoustic
+                                                     : contact::SolverKind::dukowicz;
+  int_opt_ = {cfg_.run.cfl, cfg_.run.h_factor, cfg_.run.dt_max, cfg_.run.dt_growth,
+              cfg_.run.density_change};
+  ph_nb_ = timer_.phase("neighbours");
+  ph_int_ = timer_.phase("integrate");
+  ph_mat_ = timer_.phase("materials");
+  ph_halo_ = timer_.phase("halo");
+  ph_pair_ = timer_.phase("pair loop");
+  build_materials();
+}
+
+void Simulation::build_materials() {
+  materials_.clear();
+  for (const auto& m : cfg_.materials) {
+    materials_.push_back(std::make_unique<Material>(m.def));
+    for (int f : materials_.back()->required_fields()) ps_.enable(f);
+  }
+}
+
+void Simulation::initialize() {
+  std::vector<int> body_mat;
+  for (const auto& b : cfg_.bodies) body_mat.push_back(cfg_.material_id(b.material));
+  fill_bodies(cfg_.bodies, body_mat, materials_, cfg_.run.h_factor, ps_);
+  for (const auto& src : cfg_.energy_sources) deposit_energy(src, ps_);
+  particles_initial_ = ps_.n_owned();
+  t_ = 0;
+  step_ = 0;
+  force_rebuild_ = true;
+  rebuild();
+  evaluate_rates();
+  check_state();
+  vote_ = vote_time_step(ps_, int_opt_, -1);
+  dt_ = cfg_.run.dt_initial > 0 ? std::min(cfg_.run.dt_initial, vote_.dt) : vote_.dt;
+  dt_vote_prev_ = dt_;
+  initial_ = compute_totals(ps_);
+  std::vector<ProbeDef> defs;
+  for (const auto& p : cfg_.probes) {
+    ProbeDef d{p.name, p.position, {}, p.every};
+    for (const auto& f : p.fields) d.fields.push_back(find_field(f));
+    defs.push_back(std::move(d));
+  }
+  probes_.init(std::move(defs), ps_);
+}
+
+// --- the step --------------------------------------------------------------------------------
+
+void Simulation::step() {
+  if (needs_rebuild()) {
+    PhaseTimer::Scope s(timer_, ph_nb_);
+    rebuild();
+  }
+  {
+    PhaseTimer::Scope s(timer_, ph_int_);
+    kick_drift_predict(ps_, dt_, int_opt_);
+  }
+  evaluate_rates();  // phases: materials, halo, pair loop
+  {
+    PhaseTimer::Scope s(timer_, ph_int_);
+    correct(ps_, dt_, int_opt_);
+  }
+  t_ += dt_;
+  ++step_;
+  check_state();
+  // The growth limit compares with the previous vote, not with a step shortened to hit an
+  // output time.
+  vote_ = vote_time_step(ps_, int_opt_, dt_vote_prev_);
+  dt_ = vote_.dt;
+  dt_vote_prev_ = dt_;
+}
+
+void Simulation::evaluate_rates() {
+  {
+    PhaseTimer::Scope s(timer_, ph_mat_);
+    update_materials();
+  }
+  {
+    PhaseTimer::Scope s(timer_, ph_halo_);
+    halo_.apply(ps_);
+  }
+  PhaseTimer::Scope s(timer_, ph_pair_);
+  pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_).interacting_pairs;
+}
+
+// ----------------------------------------------------------------------------------------------
+
+void Simulation::update_materials() {
+  for (std::size_t m = 0; m < materials_.size(); ++m) {
+    const auto [b, e] = ranges_[m];
+    if (e > b) materials_[m]->update(ps_, b, e);
+  }
+}
+
+bool Simulation::needs_rebuild() const {
+  if (force_rebuild_) return true;
+  const auto x = ps_[F::position];
+  const auto h = ps_[F::smoothing_length];
+  const auto xb = ps_[F::position_build];
+  const auto hb = ps_[F::smoothing_length_build];
+  const double skin = cfg_.run.neighbor_skin;
+  int bad = 0;
+#pragma omp parallel for reduction(| : bad) schedule(static)
+  for (std::size_t i = 0; i < ps_.n_owned(); ++i)
+    bad |= (norm(x[i] - xb[i]) + std::max(0.0, h[i] - hb[i]) > skin * hb[i]) ? 1 : 0;
+  return bad != 0;
+}
+
+void Simulation::rebuild() {
+  ++rebuilds_;
+  force_rebuild_ = false;
+  ps_.resize_ghosts(0);
+  wrap_into_domain(cfg_.boundaries, ps_);
+  const std::size_t n = ps_.n_owned();
+  // Sort owned particles by (material, cell): material ranges are contiguous, neighbours close.
+  {
+    const auto x = ps_[F::position];
+    const auto h = ps_[F::smoothing_length];
+    const auto mat = ps_[F::material];
+    double hmax = 0;
+    Vec3 lo = n ? x[0] : Vec3{};
+    for (std::size_t i = 0; i < n; ++i) {
+      hmax = std::max(hmax, h[i]);
+      lo = {std::min(lo.x, x[i].x), std::min(lo.y, x[i].y), std::min(lo.z, x[i].z)};
+    }
+    const double cell = std::max(2.0 * (1.0 + cfg_.run.neighbor_skin) * hmax, 1e-300);
+    std::vector<std::uint64_t> key(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) key[i] = cell_key(x[i], lo, cell);
+    std::vector<std::int32_t> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::stable_sort(perm.begin(), perm.end(), [&](std::int32_t a, std::int32_t b) {
+      return mat[a] != mat[b] ? mat[a] < mat[b] : key[a] < key[b];
+    });
+    ps_.permute_owned(perm);
+  }
+  ranges_.assign(materials_.size(), {0, 0});
+  {
+    const auto mat = ps_[F::material];
+    std::size_t i = 0;
+    while (i < n) {
+      std::size_t j = i;
+      while (j < n && mat[j] == mat[i]) ++j;
+      ranges_[static_cast<std::size_t>(mat[i])] = {i, j};
+      i = j;
+    }
+  }
+  // Ghosts for boundaries, then the neighbour list over owned + ghosts.
+  const auto h = ps_[F::smoothing_length];
+  double hmax = 0;
+  for (std::size_t i = 0; i < n; ++i) hmax = std::max(hmax, h[i]);
+  const double margin = 2.0 * (1.0 + cfg_.run.neighbor_skin) * hmax;
+  std::vector<Vec3> xo(ps_[F::position].begin(), ps_[F::position].begin() + static_cast<long>(n));
+  build_boundary_ghosts(cfg_.boundaries, xo, margin, halo_);
+  halo_.apply(ps_);
+  const auto hh = ps_[F::smoothing_length];
+  std::vector<double> radius(ps_.size());
+  for (std::size_t i = 0; i < ps_.size(); ++i) radius[i] = (1.0 + cfg_.run.neighbor_skin) * hh[i];
+  build_neighbor_list(ps_[F::position], radius, n, nl_);
+  auto xb = ps_[F::position_build];
+  auto hb = ps_[F::smoothing_length_build];
+  const auto x = ps_[F::position];
+  for (std::size_t i = 0; i < n; ++i) xb[i] = x[i], hb[i] = hh[i];
+}
+
+void Simulation::check_state() const {
+  const auto x = ps_[F::position];
+  const auto v = ps_[F::velocity];
+  const auto rho = ps_[F::density];
+  const auto e = ps_[F::specific_energy];
+  const auto p = ps_[F::pressure];
+  std::size_t bad = ps_.n_owned();
+#pragma omp parallel for reduction(min : bad) schedule(static)
+  for (std::size_t i = 0; i < ps_.n_owned(); ++i) {
+    const bool ok = rho[i] > 0 && std::isfinite(rho[i]) && std::isfinite(e[i]) &&
+                    std::isfinite(p[i]) && std::isfinite(norm2(v[i])) && std::isfinite(norm2(x[i]));
+    if (!ok) bad = std::min(bad, i);
+  }
+  if (bad == ps_.n_owned()) return;
+  const std::size_t i = bad;
+  const int m = ps_[F::material][i];
+  throw RuntimeFailure(fmt::format(
+      "non-physical state at t = {:.6g} us, step {}: particle id {} (material '{}') at "
+      "[{:.6g}, {:.6g}, {:.6g}] mm: density {:.6g} g/cm^3, specific energy {:.6g} MJ/kg, "
+      "pressure {:.6g} GPa, velocity [{:.6g}, {:.6g}, {:.6g}] km/s",
+      t_, step_, ps_[F::id][i], cfg_.materials[static_cast<std::size_t>(m)].def.name, x[i].x,
+      x[i].y, x[i].z, rho[i], e[i], p[i], v[i].x, v[i].y, v[i].z));
+}
+
+}  // namespace csph

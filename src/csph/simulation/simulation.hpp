@@ -1,0 +1,105 @@
+#pragma once
+// The simulation owns every part of a run. step() is the recipe of one time step, as named,
+// timed phases; run() drives steps, output, checkpoints, progress and signals.
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "csph/analysis/conservation.hpp"
+#include "csph/analysis/probes.hpp"
+#include "csph/core/timer.hpp"
+#include "csph/integrate/integrator.hpp"
+#include "csph/io/config.hpp"
+#include "csph/io/xdmf.hpp"
+#include "csph/neighbors/neighbor_list.hpp"
+#include "csph/particles/halo.hpp"
+#include "csph/physics/pair_loop.hpp"
+
+namespace csph {
+
+enum class RunStatus { completed, interrupted, failed };
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationConfig cfg);
+
+  // Fresh start from the deck (particles, energy sources, initial rates).
+  void initialize();
+  // Continue from a checkpoint written by a run of the same deck.
+  void initialize_from_checkpoint(const std::string& path);
+
+  // Runs to t_end writing into out_dir; returns the status (never throws for runtime failures:
+  // they are reported in log/summary and give RunStatus::failed).
+  RunStatus run(const std::string& out_dir);
+
+  void step();  // one time step of length dt() (set_dt() shortens it to land on an output time)
+  double dt() const { return dt_; }
+  void set_dt(double dt) { dt_ = dt; }
+  const DtVote& last_vote() const { return vote_; }
+
+  double time() const { return t_; }
+  std::int64_t steps() const { return step_; }
+  const ParticleStore& particles() const { return ps_; }
+  ParticleStore& particles() { return ps_; }
+  const SimulationConfig& config() const { return cfg_; }
+  Totals totals() const { return compute_totals(ps_); }
+  const RemovedLedger& removed() const { return removed_; }
+  const PhaseTimer& timer() const { return timer_; }
+  // Writes a checkpoint now (used by run() and by tests).
+  void write_checkpoint_file(const std::string& path);
+  std::size_t neighbor_pairs() const { return nl_.pairs(); }
+  std::int64_t interacting_pairs() const { return pairs_total_; }
+  std::int64_t rebuilds() const { return rebuilds_; }
+
+ private:
+  void build_materials();
+  void rebuild();               // wrap, sort, ghosts, neighbour list
+  bool needs_rebuild() const;
+  void update_materials();      // EOS (and later strength) per material range
+  void evaluate_rates();        // materials + halo + pair loop at the current state
+  void check_state() const;     // throws RuntimeFailure with the particle's state
+  double next_output_time() const;
+
+  SimulationConfig cfg_;
+  std::vector<std::unique_ptr<Material>> materials_;
+  std::vector<std::pair<std::size_t, std::size_t>> ranges_;  // per material id, owned [b, e)
+  ParticleStore ps_;
+  NeighborList nl_;
+  HaloPlan halo_;
+  PairOptions pair_opt_;
+  PairWorkspace pair_ws_;
+  IntegratorOptions int_opt_;
+  PhaseTimer timer_;
+  int ph_nb_ = 0, ph_int_ = 0, ph_mat_ = 0, ph_halo_ = 0, ph_pair_ = 0;
+  RemovedLedger removed_;
+  ProbeSet probes_;
+
+  double t_ = 0, dt_ = 0, dt_vote_prev_ = 0;
+  DtVote vote_;
+  std::int64_t step_ = 0, rebuilds_ = 0, pairs_total_ = 0;
+  bool force_rebuild_ = true;
+  std::size_t snapshot_index_ = 0;   // snapshots written so far
+  std::size_t next_time_index_ = 0;  // into cfg_.output.snapshot_times
+  double next_every_ = 0;            // next snapshot_every time
+  double next_ckpt_time_ = 0;        // next checkpoint_every time
+  Totals initial_;
+  std::size_t particles_initial_ = 0;
+
+  // run.cpp
+  void open_run_dir(const std::string& dir, bool restarting);
+  void write_snapshot_now();
+  void write_summary(RunStatus st, const std::string& message) const;
+  void log(const std::string& line);
+  std::string out_dir_;
+  std::ofstream log_, probes_csv_;
+  std::unique_ptr<XdmfSeries> xdmf_;
+  double wall_start_ = 0, wall_run_ = 0;
+  std::int64_t particle_steps_ = 0;
+  std::string last_checkpoint_;
+};
+
+// The resolved deck stored in a snapshot or checkpoint (root attribute "deck").
+std::string read_deck_from_file(const std::string& h5_path);
+
+}  // namespace csph
