@@ -1,0 +1,39 @@
+#pragma once
+// REFERENCES: design.md section 6 (checkpoints: a snapshot plus every evolved field and the
+// integrator state; a restart on the same rank count continues bitwise).
+//
+// A checkpoint file has the snapshot layout (snapshot.hpp) with root attribute
+// csph_file = "checkpoint", holds every enabled field whose role is evolved or rate in addition
+// to the output fields, and a group /state with three subgroups whose attributes are the maps of
+// CheckpointState: /state/scalars (f64), /state/integers (i64), /state/strings (UTF-8 strings).
+// Doubles are stored as native IEEE doubles, so they read back bit for bit.
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "csph/io/snapshot.hpp"
+
+namespace csph {
+
+struct CheckpointState {
+  std::map<std::string, double> scalars;         // e.g. time, dt, next_snapshot_time
+  std::map<std::string, std::int64_t> integers;  // e.g. step, next_id, snapshot_index
+  std::map<std::string, std::string> strings;    // e.g. probe state as JSON text
+};
+
+// Atomic (path + ".tmp", then rename; parent directories are created). Throws RuntimeFailure.
+void write_checkpoint(const std::string& path, const ParticleStore& ps, const SnapshotMeta& meta,
+                      const CheckpointState& st);
+
+struct LoadedCheckpoint {
+  SnapshotMeta meta;
+  CheckpointState state;
+};
+
+// Reads a checkpoint into `ps`: resize_owned to the stored count, enables the on-demand fields
+// present in the file and fills every field it holds. Throws InputError if the file is missing,
+// unreadable, not a csph checkpoint, or lacks an evolved or rate field that is always present (or
+// already enabled in `ps`).
+LoadedCheckpoint read_checkpoint(const std::string& path, ParticleStore& ps);
+
+}  // namespace csph

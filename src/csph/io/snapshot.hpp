@@ -1,0 +1,60 @@
+#pragma once
+// REFERENCES: design.md section 6 (snapshot HDF5 layout).
+//
+// A snapshot file:
+//   /                root attributes time (us, f64), step (i64), n_particles (i64),
+//                    csph_version, csph_git, deck (resolved deck text), csph_file ("snapshot" or
+//                    "checkpoint"), csph_format (i64, layout version)
+//   /particles/NAME  one dataset per written field: f64 -> {N}, vec3 -> {N, 3},
+//                    sym6 -> {N, 6} (xx yy zz xy yz zx), i64 -> int64 {N}, i32 -> int32 {N};
+//                    string attributes "unit" and "description"
+//   /materials/names material names, index = material id (variable-length UTF-8 strings)
+// Only owned particles [0, n_owned) are written; ghosts never are.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "csph/particles/store.hpp"
+
+namespace csph {
+
+struct SnapshotMeta {
+  double time = 0;  // us
+  std::int64_t step = 0;
+  std::vector<std::string> material_names;  // index = material id
+  std::string deck_toml;                    // resolved deck, stored as root attribute "deck"
+};
+
+// Writes every enabled field with output = true, atomically (path + ".tmp", then rename; parent
+// directories are created). Throws RuntimeFailure on a write failure.
+void write_snapshot(const std::string& path, const ParticleStore& ps, const SnapshotMeta& meta);
+
+// Reads a snapshot (or checkpoint) written by write_snapshot into `ps`: resize_owned to the
+// stored count, enables on-demand fields present in the file and fills every field the file holds
+// (fields it lacks are zero). Throws InputError for a missing, unreadable or non-csph file.
+SnapshotMeta read_snapshot(const std::string& path, ParticleStore& ps);
+
+namespace h5 {
+class File;
+}
+
+// Shared by snapshots and checkpoints; not for other callers.
+namespace io_detail {
+
+enum class FileKind { snapshot, checkpoint };
+inline constexpr std::int64_t kFormatVersion = 1;
+
+// Whether field `k` goes into a file of this kind (if enabled): output fields for snapshots,
+// output plus every evolved and rate field for checkpoints.
+bool writes_field(int k, FileKind kind);
+
+// Root attributes, /particles and /materials into an open file.
+void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMeta& meta,
+                         FileKind kind);
+
+// Reads the root attributes, /particles and /materials. With `as_checkpoint`, the file must be a
+// checkpoint and hold every evolved and rate field that is always present or enabled in `ps`.
+SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint);
+
+}  // namespace io_detail
+}  // namespace csph
