@@ -1,0 +1,123 @@
+// The strict deck parser: [meta], [run], [output], the entry point and SimulationConfig helpers.
+// Materials, bodies and the other arrays of tables are in deck_sections.cpp; the resolved deck
+// writer in deck_emit.cpp; --set in deck_set.cpp; the checked reader in deck_reader.cpp.
+#include "csph/io/deck.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <climits>
+#include <fstream>
+#include <sstream>
+
+#include "csph/core/require.hpp"
+#include "csph/io/deck_internal.hpp"
+
+namespace csph {
+
+int SimulationConfig::material_id(const std::string& name) const {
+  for (std::size_t k = 0; k < materials.size(); ++k)
+    if (materials[k].def.name == name) return static_cast<int>(k);
+  return -1;
+}
+
+namespace {
+
+using deck::kAny;
+using deck::kNonNegative;
+using deck::kPositive;
+using deck::Range;
+using deck::Table;
+
+void read_meta(const Table& root, SimulationConfig& c) {
+  if (!root.has("meta")) return;
+  const Table t = root.table("meta", {"title", "reference"});
+  c.meta.title = t.string("title", "");
+  c.meta.reference = t.string("reference", "");
+}
+
+void read_run(const Table& root, SimulationConfig& c) {
+  const Table t = root.table(
+      "run", {"t_end", "cfl", "kernel", "riemann", "h_factor", "neighbor_skin", "dt_initial",
+              "dt_max", "dt_growth", "density_change", "max_steps", "threads"});
+  RunSpec& r = c.run;
+  r.t_end = t.number("t_end", kPositive);
+  r.cfl = t.number("cfl", r.cfl, Range{0.0, 1.0, true, false});
+  r.kernel = t.choice("kernel", r.kernel, {"wendland_c2", "cubic_spline"});
+  r.riemann = t.choice("riemann", r.riemann, {"dukowicz", "acoustic"});
+  r.h_factor = t.number("h_factor", r.h_factor, Range{0.8, 3.0});
+  r.neighbor_skin = t.number("neighbor_skin", r.neighbor_skin, Range{0.0, 1.0});
+  r.dt_initial = t.number("dt_initial", r.dt_initial, kNonNegative);
+  r.dt_max = t.number("dt_max", r.dt_max, kPositive);
+  r.dt_growth = t.number("dt_growth", r.dt_growth, Range{1.0, 2.0});
+  r.density_change = t.number("density_change", r.density_change, Range{0.0, 0.5, true, false});
+  r.max_steps = t.integer("max_steps", r.max_steps, 0, LONG_MAX);
+  r.threads = static_cast<int>(t.integer("threads", r.threads, 0, INT_MAX));
+  if (r.dt_initial > r.dt_max)
+    t.fail_at("dt_initial",
+              fmt::format("must be <= run.dt_max = {}, got {}", r.dt_max, r.dt_initial));
+}
+
+void read_output(const Table& root, SimulationConfig& c) {
+  if (!root.has("output")) return;
+  const Table t = root.table(
+      "output", {"snapshot_times", "snapshot_every", "checkpoint_every", "checkpoint_every_minutes",
+                 "progress_every_seconds", "final_snapshot"});
+  OutputSpec& o = c.output;
+  o.snapshot_times = t.numbers("snapshot_times", kNonNegative);
+  std::sort(o.snapshot_times.begin(), o.snapshot_times.end());
+  o.snapshot_every = t.number("snapshot_every", o.snapshot_every, kNonNegative);
+  o.checkpoint_every = t.number("checkpoint_every", o.checkpoint_every, kNonNegative);
+  o.checkpoint_every_minutes =
+      t.number("checkpoint_every_minutes", o.checkpoint_every_minutes, kNonNegative);
+  o.progress_every_seconds =
+      t.number("progress_every_seconds", o.progress_every_seconds, kPositive);
+  o.final_snapshot = t.boolean("final_snapshot", o.final_snapshot);
+}
+
+}  // namespace
+
+SimulationConfig parse_deck(std::string_view text, const std::string& source_name,
+                            const std::vector<std::string>& sets) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source_name));
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", source_name,
+                                 e.source().begin.line, e.source().begin.column, e.description()));
+  }
+  for (const auto& s : sets) {
+    try {
+      apply_set(root, s);
+    } catch (const InputError& e) {
+      throw InputError(source_name + ": " + e.what());
+    }
+  }
+
+  SimulationConfig c;
+  c.deck_path = source_name;
+  const Table top(
+      source_name, root, "",
+      {"meta", "run", "output", "materials", "bodies", "boundaries", "energy_sources", "probes"});
+  read_meta(top, c);
+  read_run(top, c);
+  read_output(top, c);
+  deck::read_materials(top, c);
+  deck::read_bodies(top, c);
+  deck::read_boundaries(top, c);
+  deck::read_energy_sources(top, c);
+  deck::read_probes(top, c);
+  c.resolved_toml = deck::emit_resolved(c);
+  return c;
+}
+
+SimulationConfig load_deck(const std::string& path, const std::vector<std::string>& sets) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the deck file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the deck file");
+  return parse_deck(ss.str(), path, sets);
+}
+
+}  // namespace csph

@@ -1,0 +1,130 @@
+// The resolved deck (used_deck.toml): every key with its value, defaults filled in, material
+// parameters fully resolved. parse_deck reads it back to the same configuration.
+#include <fmt/format.h>
+
+#include "csph/io/deck_internal.hpp"
+
+namespace csph::deck {
+namespace {
+
+void kv(std::string& out, std::string_view key, const std::string& value,
+        std::string_view comment = {}) {
+  out += fmt::format("{} = {}", key, value);
+  if (!comment.empty()) out += fmt::format("  # {}", comment);
+  out += '\n';
+}
+
+std::string num(double v) {
+  return toml_number(v);
+}
+
+std::string shape_text(const ShapeSpec& g) {
+  using K = ShapeSpec::Kind;
+  switch (g.kind) {
+    case K::box:
+      return fmt::format("{{ box = {{ lo = {}, hi = {} }} }}", toml_vec3(g.lo), toml_vec3(g.hi));
+    case K::sphere:
+      return fmt::format("{{ sphere = {{ center = {}, radius = {} }} }}", toml_vec3(g.center),
+                         num(g.radius));
+    case K::spherical_shell:
+      return fmt::format("{{ spherical_shell = {{ center = {}, inner = {}, outer = {} }} }}",
+                         toml_vec3(g.center), num(g.inner), num(g.outer));
+    case K::cylinder:
+      return fmt::format("{{ cylinder = {{ center = {}, radius = {}, axis = {}, length = {} }} }}",
+                         toml_vec3(g.center), num(g.radius), toml_vec3(g.axis), num(g.length));
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string emit_resolved(const SimulationConfig& c) {
+  std::string o;
+  o += fmt::format("# Resolved deck from {} (defaults filled in). Units: mm, us, mg, km/s, GPa.\n",
+                   toml_quote(c.deck_path));
+  o += "\n[meta]\n";
+  kv(o, "title", toml_quote(c.meta.title));
+  kv(o, "reference", toml_quote(c.meta.reference));
+
+  const RunSpec& r = c.run;
+  o += "\n[run]\n";
+  kv(o, "t_end", num(r.t_end), "us");
+  kv(o, "cfl", num(r.cfl));
+  kv(o, "kernel", toml_quote(r.kernel));
+  kv(o, "riemann", toml_quote(r.riemann));
+  kv(o, "h_factor", num(r.h_factor));
+  kv(o, "neighbor_skin", num(r.neighbor_skin), "fraction of h");
+  kv(o, "dt_initial", num(r.dt_initial), "us, 0: from the CFL vote");
+  kv(o, "dt_max", num(r.dt_max), "us");
+  kv(o, "dt_growth", num(r.dt_growth));
+  kv(o, "density_change", num(r.density_change));
+  kv(o, "max_steps", fmt::format("{}", r.max_steps), "0: no limit");
+  kv(o, "threads", fmt::format("{}", r.threads), "0: OpenMP default");
+
+  const OutputSpec& out = c.output;
+  o += "\n[output]\n";
+  std::string times;
+  for (double t : out.snapshot_times) times += (times.empty() ? "" : ", ") + num(t);
+  kv(o, "snapshot_times", "[" + times + "]", "us");
+  kv(o, "snapshot_every", num(out.snapshot_every), "us, 0: off");
+  kv(o, "checkpoint_every", num(out.checkpoint_every), "us, 0: off");
+  kv(o, "checkpoint_every_minutes", num(out.checkpoint_every_minutes), "wall clock, 0: off");
+  kv(o, "progress_every_seconds", num(out.progress_every_seconds));
+  kv(o, "final_snapshot", out.final_snapshot ? "true" : "false");
+
+  for (const auto& m : c.materials) {
+    o += fmt::format("\n[materials.{}]\n", m.def.name);
+    if (!m.def.library.empty()) kv(o, "library", toml_quote(m.def.library));
+    kv(o, "eos", toml_quote(m.def.eos));
+    for (const auto& [k, v] : m.def.params.values()) kv(o, k, num(v));
+  }
+
+  for (const auto& b : c.bodies) {
+    o += "\n[[bodies]]\n";
+    kv(o, "material", toml_quote(b.material));
+    kv(o, "shape", shape_text(b.shape), "mm");
+    kv(o, "spacing", num(b.spacing), "mm");
+    kv(o, "lattice", toml_quote(b.lattice));
+    kv(o, "velocity", toml_vec3(b.velocity), "km/s");
+    kv(o, "radial_velocity", num(b.radial_velocity), "km/s");
+    kv(o, "radial_center", toml_vec3(b.radial_center), "mm");
+    if (b.density) kv(o, "density", num(*b.density), "g/cm^3");
+    if (b.pressure) kv(o, "pressure", num(*b.pressure), "GPa");
+    if (b.specific_energy) kv(o, "specific_energy", num(*b.specific_energy), "MJ/kg");
+  }
+
+  for (const auto& b : c.boundaries) {
+    o += "\n[[boundaries]]\n";
+    if (b.kind == BoundarySpec::Kind::symmetry) {
+      kv(o, "kind", toml_quote("symmetry"));
+      kv(o, "normal", toml_vec3(b.normal));
+      kv(o, "offset", num(b.offset), "mm");
+    } else {
+      kv(o, "kind", toml_quote("periodic"));
+      kv(o, "axis", toml_quote(std::string(1, static_cast<char>('x' + b.axis))));
+      kv(o, "lo", num(b.lo), "mm");
+      kv(o, "hi", num(b.hi), "mm");
+    }
+  }
+
+  for (const auto& e : c.energy_sources) {
+    o += "\n[[energy_sources]]\n";
+    kv(o, "position", toml_vec3(e.position), "mm");
+    kv(o, "radius", num(e.radius), "mm");
+    kv(o, "energy", num(e.energy), "J = mg mm^2/us^2");
+  }
+
+  for (const auto& p : c.probes) {
+    o += "\n[[probes]]\n";
+    kv(o, "name", toml_quote(p.name));
+    kv(o, "kind", toml_quote(p.kind));
+    kv(o, "position", toml_vec3(p.position), "mm");
+    std::string f;
+    for (const auto& s : p.fields) f += (f.empty() ? "" : ", ") + toml_quote(s);
+    kv(o, "fields", "[" + f + "]");
+    kv(o, "every", num(p.every), "us, 0: every step");
+  }
+  return o;
+}
+
+}  // namespace csph::deck

@@ -1,0 +1,267 @@
+// The deck's [materials.NAME] tables and its arrays of tables: [[bodies]], [[boundaries]],
+// [[energy_sources]], [[probes]].
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "csph/core/require.hpp"
+#include "csph/io/deck_internal.hpp"
+#include "csph/materials/eos.hpp"
+#include "csph/materials/library.hpp"
+#include "csph/particles/fields.hpp"
+
+namespace csph::deck {
+namespace {
+
+std::vector<std::string> keys_of(const toml::table& t) {
+  std::vector<std::string> k;
+  for (auto&& [key, v] : t) k.push_back(std::string(key.str()));
+  return k;
+}
+
+// File order (line, column); nodes without a file position (from --set) last, by name.
+std::uint64_t rank(const toml::source_region& r) {
+  if (r.begin.line == 0 || (r.path && r.path->starts_with("--set "))) return UINT64_MAX;
+  return (static_cast<std::uint64_t>(r.begin.line) << 32) | r.begin.column;
+}
+
+// A nonzero vector scaled to unit length (left as is when already unit to rounding, so that the
+// resolved deck reads back bit for bit).
+Vec3 unit_vector(const Table& t, std::string_view key, Vec3 v) {
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m > 0)) t.fail_at(key, "must be a nonzero vector");
+  const double n = norm(v);
+  if (std::isfinite(n) && std::abs(n - 1.0) <= 1e-14) return v;
+  const Vec3 w = (1.0 / m) * v;
+  return (1.0 / norm(w)) * w;
+}
+
+MaterialSpec read_material(const std::string& file, const std::string& name,
+                           const toml::node& node) {
+  const std::string path = "materials." + name;
+  const toml::table* tp = node.as_table();
+  if (!tp)
+    fail(file, node.source(), path, "expected a table [materials.NAME], got " + type_name(node));
+  const Table pre(file, *tp, path, keys_of(*tp));
+  const auto lib = pre.maybe_string("library");
+  const auto eos = pre.maybe_string("eos");
+  const LibrarySet* set = nullptr;
+  if (lib) {
+    set = find_library_set(*lib);
+    if (!set) {
+      std::vector<std::string> names;
+      for (const auto& s : material_library()) names.push_back(s.name);
+      pre.fail_at("library",
+                  fmt::format("unknown library set '{}'{}", *lib, did_you_mean(*lib, names)));
+    }
+  }
+  if (eos && !find_eos(*eos)) {
+    std::vector<std::string> names;
+    for (const auto& e : eos_registry()) names.push_back(e.name);
+    pre.fail_at("eos", fmt::format("unknown eos '{}'{}", *eos, did_you_mean(*eos, names)));
+  }
+  if (!lib && !eos) pre.fail_here("give 'library' (a library set) or 'eos' (a model name)");
+  if (set && eos && *eos != set->eos)
+    pre.fail_at("eos", fmt::format("eos '{}' does not match library set '{}' (eos '{}')", *eos,
+                                   *lib, set->eos));
+  const std::string model = eos ? *eos : set->eos;
+  const auto specs = material_param_specs(model);
+  std::vector<std::string> allowed = {"library", "eos"};
+  for (const auto& s : specs) allowed.push_back(s.name);
+  const Table t(file, *tp, path, allowed, fmt::format("not a parameter of eos '{}'", model));
+
+  std::vector<std::pair<std::string, double>> overrides;
+  for (const auto& s : specs) {
+    const auto v = t.maybe_number(s.name, kAny);
+    if (!v) continue;
+    const std::string why = check_param(s, *v);
+    if (!why.empty())
+      t.fail_at(s.name, fmt::format("{}, got {} ({}, {})", why, *v, s.description, s.unit));
+    overrides.emplace_back(s.name, *v);
+  }
+  MaterialSpec m;
+  const auto line = tp->source().begin.line;
+  m.where = line > 0 && rank(tp->source()) != UINT64_MAX
+                ? fmt::format("{}:{} [materials.{}]", file, line, name)
+                : fmt::format("{} [materials.{}]", file, name);
+  try {
+    m.def = resolve_material(name, lib.value_or(""), eos.value_or(""), overrides, m.where);
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    if (msg.starts_with(m.where + ": ")) msg = msg.substr(m.where.size() + 2);
+    t.fail_here(msg);
+  }
+  return m;
+}
+
+}  // namespace
+
+void read_materials(const Table& root, SimulationConfig& c) {
+  const toml::node* n = root.get("materials");
+  if (!n) root.fail_missing("materials", "table (at least one [materials.NAME])");
+  const toml::table* mt = n->as_table();
+  if (!mt) root.fail_at("materials", "expected a table of [materials.NAME], got " + type_name(*n));
+  if (mt->empty()) root.fail_at("materials", "at least one [materials.NAME] table is required");
+  std::vector<std::pair<std::string, const toml::node*>> list;
+  for (auto&& [k, v] : *mt) {
+    const std::string name(k.str());
+    if (!is_bare_key(name))
+      fail(root.file(), k.source().begin.line ? k.source() : v.source(), "materials." + name,
+           "a material name must be a bare key ([A-Za-z0-9_-])");
+    list.emplace_back(name, &v);
+  }
+  std::stable_sort(list.begin(), list.end(), [](const auto& a, const auto& b) {
+    return rank(a.second->source()) < rank(b.second->source());
+  });
+  for (const auto& [name, node] : list)
+    c.materials.push_back(read_material(root.file(), name, *node));
+}
+
+void read_bodies(const Table& root, SimulationConfig& c) {
+  if (!root.has("bodies")) root.fail_missing("bodies", "array of tables (at least one [[bodies]])");
+  const auto list = root.tables("bodies");
+  if (list.empty()) root.fail_at("bodies", "at least one [[bodies]] table is required");
+  std::vector<std::string> materials;
+  for (const auto& m : c.materials) materials.push_back(m.def.name);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Table b(root.file(), *list[i], fmt::format("bodies.{}", i),
+                  {"material", "shape", "spacing", "lattice", "velocity", "radial_velocity",
+                   "radial_center", "density", "pressure", "specific_energy"});
+    BodySpec s;
+    const auto mat = b.maybe_string("material");
+    if (!mat) b.fail_missing("material", "string");
+    if (c.material_id(*mat) < 0)
+      b.fail_at("material", fmt::format("unknown material '{}' (no [materials.{}] table){}", *mat,
+                                        *mat, did_you_mean(*mat, materials)));
+    s.material = *mat;
+
+    const std::vector<std::string> kinds = {"box", "sphere", "spherical_shell", "cylinder"};
+    const Table sh = b.table("shape", kinds);
+    if (sh.raw().size() != 1)
+      sh.fail_here(fmt::format(
+          "give exactly one of box, sphere, spherical_shell, cylinder (got {})", sh.raw().size()));
+    ShapeSpec& g = s.shape;
+    if (sh.has("box")) {
+      const Table k = sh.table("box", {"lo", "hi"});
+      g.kind = ShapeSpec::Kind::box;
+      g.lo = k.vec3("lo");
+      g.hi = k.vec3("hi");
+      for (int d = 0; d < 3; ++d)
+        if (!(g.lo[d] < g.hi[d]))
+          k.fail_at("hi", fmt::format("must exceed lo in every component (lo = {}, hi = {})",
+                                      toml_vec3(g.lo), toml_vec3(g.hi)));
+    } else if (sh.has("sphere")) {
+      const Table k = sh.table("sphere", {"center", "radius"});
+      g.kind = ShapeSpec::Kind::sphere;
+      g.center = k.vec3("center");
+      g.radius = k.number("radius", kPositive);
+    } else if (sh.has("spherical_shell")) {
+      const Table k = sh.table("spherical_shell", {"center", "inner", "outer"});
+      g.kind = ShapeSpec::Kind::spherical_shell;
+      g.center = k.vec3("center");
+      g.inner = k.number("inner", kNonNegative);
+      g.outer = k.number("outer", kPositive);
+      if (!(g.outer > g.inner))
+        k.fail_at("outer", fmt::format("must be > inner = {}, got {}", g.inner, g.outer));
+    } else {
+      const Table k = sh.table("cylinder", {"center", "radius", "axis", "length"});
+      g.kind = ShapeSpec::Kind::cylinder;
+      g.center = k.vec3("center");
+      g.radius = k.number("radius", kPositive);
+      g.axis = unit_vector(k, "axis", k.vec3("axis", g.axis));
+      g.length = k.number("length", kPositive);
+    }
+    s.spacing = b.number("spacing", kPositive);
+    s.lattice = b.choice("lattice", s.lattice, {"cubic", "hcp"});
+    s.velocity = b.vec3("velocity", s.velocity);
+    s.radial_velocity = b.number("radial_velocity", 0.0, kAny);
+    s.radial_center = b.vec3("radial_center", s.radial_center);
+    s.density = b.maybe_number("density", kPositive);
+    s.pressure = b.maybe_number("pressure", kAny);
+    s.specific_energy = b.maybe_number("specific_energy", kNonNegative);
+    if (s.pressure && s.specific_energy)
+      b.fail_at("specific_energy", "give pressure or specific_energy, not both");
+    c.bodies.push_back(s);
+  }
+}
+
+void read_boundaries(const Table& root, SimulationConfig& c) {
+  const auto list = root.tables("boundaries");
+  std::vector<int> periodic_at(3, -1);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = fmt::format("boundaries.{}", i);
+    const Table pre(root.file(), *list[i], path, keys_of(*list[i]));
+    const std::string kind = pre.choice("kind", std::nullopt, {"symmetry", "periodic"});
+    BoundarySpec s;
+    if (kind == "symmetry") {
+      const Table b(root.file(), *list[i], path, {"kind", "normal", "offset"});
+      s.kind = BoundarySpec::Kind::symmetry;
+      s.normal = unit_vector(b, "normal", b.vec3("normal"));
+      s.offset = b.number("offset", 0.0, kAny);
+    } else {
+      const Table b(root.file(), *list[i], path, {"kind", "axis", "lo", "hi"});
+      s.kind = BoundarySpec::Kind::periodic;
+      const std::string axis = b.choice("axis", std::nullopt, {"x", "y", "z"});
+      s.axis = axis[0] - 'x';
+      s.lo = b.number("lo", kAny);
+      s.hi = b.number("hi", kAny);
+      if (!(s.hi > s.lo)) b.fail_at("hi", fmt::format("must be > lo = {}, got {}", s.lo, s.hi));
+      if (periodic_at[s.axis] >= 0)
+        b.fail_at("axis", fmt::format("a periodic pair along {} is already given (boundaries.{})",
+                                      axis, periodic_at[s.axis]));
+      periodic_at[s.axis] = static_cast<int>(i);
+    }
+    c.boundaries.push_back(s);
+  }
+}
+
+void read_energy_sources(const Table& root, SimulationConfig& c) {
+  const auto list = root.tables("energy_sources");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Table b(root.file(), *list[i], fmt::format("energy_sources.{}", i),
+                  {"position", "radius", "energy"});
+    EnergySourceSpec s;
+    s.position = b.vec3("position");
+    s.radius = b.number("radius", kPositive);
+    s.energy = b.number("energy", kPositive);
+    c.energy_sources.push_back(s);
+  }
+}
+
+void read_probes(const Table& root, SimulationConfig& c) {
+  const auto list = root.tables("probes");
+  std::vector<std::string> outputs;
+  for (const auto& f : kFieldTable)
+    if (f.output) outputs.emplace_back(f.name);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Table b(root.file(), *list[i], fmt::format("probes.{}", i),
+                  {"name", "kind", "position", "fields", "every"});
+    ProbeSpec s;
+    s.name = b.string("name", fmt::format("probe{}", i));
+    if (!is_bare_key(s.name)) b.fail_at("name", "must be a non-empty name of [A-Za-z0-9_-]");
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.probes[j].name == s.name) {
+        if (b.has("name")) b.fail_at("name", fmt::format("probe name '{}' is used twice", s.name));
+        b.fail_here(fmt::format("the default name '{}' is taken: give a name", s.name));
+      }
+    s.kind = b.choice("kind", s.kind, {"tracer"});
+    s.position = b.vec3("position");
+    if (auto f = b.strings("fields")) s.fields = *f;
+    if (s.fields.empty()) b.fail_at("fields", "give at least one field");
+    for (std::size_t j = 0; j < s.fields.size(); ++j) {
+      const std::string& f = s.fields[j];
+      const int k = find_field(f);
+      if (k < 0 || !kFieldTable[k].output)
+        b.fail_at("fields",
+                  fmt::format("'{}' is not an output field{}", f, did_you_mean(f, outputs)));
+      if (std::find(s.fields.begin(), s.fields.begin() + static_cast<std::ptrdiff_t>(j), f) !=
+          s.fields.begin() + static_cast<std::ptrdiff_t>(j))
+        b.fail_at("fields", fmt::format("field '{}' is listed twice", f));
+    }
+    s.every = b.number("every", s.every, kNonNegative);
+    c.probes.push_back(s);
+  }
+}
+
+}  // namespace csph::deck
