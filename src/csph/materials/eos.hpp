@@ -16,6 +16,7 @@ struct EosResult {
   double c = 0;  // Eulerian sound speed, km/s
   double s = 1;  // Us-up slope for the Dukowicz solver (dimensionless, > 0)
   double T = 0;  // temperature, K (0 where the EOS has none)
+  double p_floor = -1e300;  // lowest contact pressure: 0 for a gas (no tension), -T for a solid
 };
 
 class EosModel {

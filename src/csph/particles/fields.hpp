@@ -52,6 +52,7 @@ inline constexpr FieldSpec table[] = {
   {"pressure",            "GPa",    f64,  derived, always,    true,  true,  false, "pressure (positive in compression)"},
   {"sound_speed",         "km/s",   f64,  derived, always,    true,  true,  false, "Eulerian sound speed used by the contact solver"},
   {"hugoniot_slope",      "1",      f64,  derived, always,    true,  false, false, "slope s of Us = c + s up used by the Dukowicz solver"},
+  {"pressure_floor",      "GPa",    f64,  derived, always,    true,  false, false, "lowest contact pressure the particle sustains (0: no tension; -T: tensile limit)"},
   {"smoothing_length",    "mm",     f64,  derived, always,    true,  true,  false, "smoothing length h (kernel support 2h)"},
   {"temperature",         "K",      f64,  derived, on_demand, false, true,  false, "temperature, where the EOS defines one"},
   {"deviatoric_stress",   "GPa",    sym6, evolved, on_demand, true,  true,  false, "deviatoric stress S (xx yy zz xy yz zx), sigma = -p I + S"},
@@ -116,6 +117,7 @@ inline constexpr auto specific_energy = field<double>("specific_energy");
 inline constexpr auto pressure = field<double>("pressure");
 inline constexpr auto sound_speed = field<double>("sound_speed");
 inline constexpr auto hugoniot_slope = field<double>("hugoniot_slope");
+inline constexpr auto pressure_floor = field<double>("pressure_floor");
 inline constexpr auto smoothing_length = field<double>("smoothing_length");
 inline constexpr auto temperature = field<double>("temperature");
 inline constexpr auto deviatoric_stress = field<SymTensor3>("deviatoric_stress");

@@ -19,6 +19,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
   const auto c = ps[F::sound_speed];
   const auto s = ps[F::hugoniot_slope];
   const auto h = ps[F::smoothing_length];
+  const auto pf = ps[F::pressure_floor];
 
   const int nt = omp_get_max_threads();
   ws.buf.resize(static_cast<std::size_t>(nt));
@@ -49,8 +50,11 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
         const double ul = dot(vi, e), ur = dot(v[j], e);
         const contact::Star st = solve(contact::Side{rhoi, ul, p[i], c[i], s[i]},
                                        contact::Side{rho[j], ur, p[j], c[j], s[j]});
+        // The linear-Hugoniot wave curves continue into tension; a contact carries no more
+        // tension than the weaker side allows (a gas none: physics-notes section 4, caution 1).
+        const double pstar = std::max(st.p, std::max(pf[i], pf[j]));
         const double f = 2.0 * gw / (rhoi * rho[j]);
-        const double fp = st.p * f;
+        const double fp = pstar * f;
         const double vsig = std::max(c[i], c[j]) + std::max(s[i], s[j]) * std::max(0.0, ul - ur);
         // particle i
         const double mj = m[j];

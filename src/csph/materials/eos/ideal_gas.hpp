@@ -14,7 +14,7 @@ struct IdealGas {
 
   EosResult eval(double rho, double e) const {
     const double p = (gamma - 1.0) * rho * std::max(e, 0.0);
-    return {p, std::sqrt(gamma * p / rho), 0.5 * (gamma + 1.0), 0.0};
+    return {p, std::sqrt(gamma * p / rho), 0.5 * (gamma + 1.0), 0.0, 0.0};
   }
   double energy_from_pressure(double rho, double p) const { return p / ((gamma - 1.0) * rho); }
 };

@@ -21,6 +21,7 @@ struct MieGruneisen {
   double gamma0 = 1.0; // Grueneisen coefficient
   double q = 0.0;      // Gamma rho = Gamma0 rho0^q rho^(1-q)
   double c_floor = 0.1;  // c >= c_floor * c0 in deep tension, where c^2 would vanish
+  double tension_limit = 1e300;  // GPa: contact pressures below -tension_limit are cut off
 
   // eta is capped below the Hugoniot singularity eta = 1/s (physics-notes section 10).
   double eta_of(double rho) const { return std::min(1.0 - rho0 / rho, 0.9 / s); }
@@ -40,7 +41,7 @@ struct MieGruneisen {
     const double dp_drho_e = (dpr_deta - grho * der_deta) * deta_drho + dgrho_drho * (e - er);
     const double c2 = dp_drho_e + p / (rho * rho) * grho;
     const double cmin = c_floor * c0;
-    return {p, std::sqrt(std::max(c2, cmin * cmin)), s, 0.0};
+    return {p, std::sqrt(std::max(c2, cmin * cmin)), s, 0.0, -tension_limit};
   }
   double energy_from_pressure(double rho, double p) const {
     const double eta = eta_of(rho);

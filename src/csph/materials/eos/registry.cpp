@@ -40,6 +40,7 @@ std::unique_ptr<EosModel> make_mie_gruneisen(const ParamSet& p) {
   m.gamma0 = p.get("gamma0");
   m.q = p.get("gruneisen_q");
   m.c_floor = p.get("c_floor");
+  m.tension_limit = p.get("tension_limit");
   return std::make_unique<PointwiseEos<eos::MieGruneisen>>(m);
 }
 
@@ -63,7 +64,9 @@ const std::vector<EosEntry>& eos_registry() {
         {"gamma0", "1", "Grueneisen coefficient", std::nullopt, 0.0, 10.0, false},
         {"gruneisen_q", "1", "Gamma rho = Gamma0 rho0^q rho^(1-q); 0 = Eq. 17 as printed", 0.0,
          0.0, 1.0, false},
-        {"c_floor", "1", "sound speed floor in tension, fraction of c0", 0.1, 0.0, 1.0, true}},
+        {"c_floor", "1", "sound speed floor in tension, fraction of c0", 0.1, 0.0, 1.0, true},
+        {"tension_limit", "GPa", "largest tension a contact carries (default: unlimited)", 1e300,
+         0.0, 1e300, false}},
        &make_mie_gruneisen},
   };
   return table;

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The one test command (design.md section 7): installs what is missing, builds Release, runs
+# ctest (labels unit, mpi, verification; "long" is excluded), then builds the unit tests with
+# ASan+UBSan and runs them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install_deps.sh
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+start=$(date +%s)
+
+echo "== Release build"
+scripts/build.sh build
+echo "== ctest (unit, mpi, verification)"
+(cd build && ctest --output-on-failure -j2 -LE long --timeout 600)
+
+echo "== sanitizer build (ASan+UBSan) of the unit tests"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPH_SANITIZE=ON >/dev/null
+cmake --build build-asan -j"$(nproc)" --target csph_unit_tests
+(cd build-asan && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j2 -L unit --timeout 600)
+echo "test.sh: all passed in $(( $(date +%s) - start )) s"

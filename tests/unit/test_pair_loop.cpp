@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "csph/physics/pair_loop.hpp"
+
+using namespace csph;
+
+namespace {
+void random_state(ParticleStore& ps, std::size_t n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> U(0, 1), V(-1, 1);
+  ps.resize_owned(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool heavy = i % 3 == 0;  // two "materials" with an impedance contrast
+    ps[F::position][i] = {U(g), U(g), U(g)};
+    ps[F::velocity][i] = {V(g), V(g), V(g)};
+    ps[F::mass][i] = heavy ? 11.0 : 1.2;
+    ps[F::density][i] = (heavy ? 11.0 : 1.2) * (1 + 0.2 * V(g));
+    ps[F::pressure][i] = 5 + 4 * V(g);
+    ps[F::sound_speed][i] = heavy ? 2.5 : 3.5 + V(g);
+    ps[F::hugoniot_slope][i] = heavy ? 1.3 : 1.5;
+    ps[F::pressure_floor][i] = -1e300;
+    ps[F::smoothing_length][i] = 0.08 * (1 + 0.3 * U(g));
+  }
+}
+
+void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel) {
+  ParticleStore ps;
+  random_state(ps, 2000, 5);
+  std::vector<double> r(ps.size());
+  for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
+  NeighborList nl;
+  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  PairWorkspace ws;
+  const PairStats st = compute_pair_rates(ps, nl, {kernel, solver}, ws);
+  EXPECT_GT(st.interacting_pairs, 10000);
+  Vec3 P{};
+  double E = 0, Pscale = 0, Escale = 0;
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    const double m = ps[F::mass][i];
+    const Vec3 a = ps[F::acceleration][i], v = ps[F::velocity][i];
+    P += m * a;
+    Pscale += m * norm(a);
+    const double dE = m * (dot(v, a) + ps[F::energy_rate][i]);
+    E += dE;
+    Escale += m * (std::abs(dot(v, a)) + std::abs(ps[F::energy_rate][i]));
+  }
+  EXPECT_LT(norm(P), 1e-13 * Pscale);
+  EXPECT_LT(std::abs(E), 1e-13 * Escale);
+}
+}  // namespace
+
+TEST(PairLoop, DukowiczConservesMomentumAndEnergyToRoundOff) {
+  check_conservation(contact::SolverKind::dukowicz, kernels::KernelKind::wendland_c2);
+}
+TEST(PairLoop, AcousticConservesMomentumAndEnergyToRoundOff) {
+  check_conservation(contact::SolverKind::acoustic, kernels::KernelKind::cubic_spline);
+}
+
+TEST(PairLoop, TwoParticleHeadOnCollisionIsSymmetric) {
+  ParticleStore ps;
+  ps.resize_owned(2);
+  for (int i = 0; i < 2; ++i) {
+    ps[F::mass][i] = 1e-3;
+    ps[F::density][i] = 1.0;
+    ps[F::pressure][i] = 0.0;
+    ps[F::sound_speed][i] = 1.0;
+    ps[F::hugoniot_slope][i] = 1.2;
+    ps[F::pressure_floor][i] = 0.0;
+    ps[F::smoothing_length][i] = 0.12;
+  }
+  ps[F::position][0] = {0, 0, 0};
+  ps[F::position][1] = {0.1, 0, 0};
+  ps[F::velocity][0] = {0.5, 0, 0};
+  ps[F::velocity][1] = {-0.5, 0, 0};
+  std::vector<double> r = {0.12, 0.12};
+  NeighborList nl;
+  build_neighbor_list(ps[F::position], r, 2, nl);
+  PairWorkspace ws;
+  compute_pair_rates(ps, nl, {}, ws);
+  // They repel, are compressed and heated equally.
+  EXPECT_LT(ps[F::acceleration][0].x, 0.0);
+  EXPECT_DOUBLE_EQ(ps[F::acceleration][0].x, -ps[F::acceleration][1].x);
+  EXPECT_GT(ps[F::density_rate][0], 0.0);
+  EXPECT_DOUBLE_EQ(ps[F::density_rate][0], ps[F::density_rate][1]);
+  EXPECT_DOUBLE_EQ(ps[F::energy_rate][0], ps[F::energy_rate][1]);
+}
+
+// On a lattice with v = alpha x the continuity rate must be -rho div v = -3 alpha rho in the
+// interior, and the acceleration must vanish for a uniform pressure.
+TEST(PairLoop, UniformExpansionOnLatticeGivesMinusRhoDivV) {
+  ParticleStore ps;
+  const int n = 14;
+  const double dx = 0.1, alpha = 0.01;
+  ps.resize_owned(static_cast<std::size_t>(n * n * n));
+  std::size_t i = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c, ++i) {
+        const Vec3 x{(a + 0.5) * dx, (b + 0.5) * dx, (c + 0.5) * dx};
+        ps[F::position][i] = x;
+        ps[F::velocity][i] = alpha * x;
+        ps[F::mass][i] = dx * dx * dx;
+        ps[F::density][i] = 1.0;
+        ps[F::pressure][i] = 2.0;
+        ps[F::sound_speed][i] = 1.0;
+        ps[F::hugoniot_slope][i] = 1.2;
+        ps[F::pressure_floor][i] = 0.0;
+        ps[F::smoothing_length][i] = 1.2 * dx;
+      }
+  std::vector<double> r(ps.size(), 1.2 * dx);
+  NeighborList nl;
+  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  PairWorkspace ws;
+  compute_pair_rates(ps, nl, {}, ws);
+  const std::size_t mid = static_cast<std::size_t>((7 * n + 7) * n + 7);
+  EXPECT_NEAR(ps[F::density_rate][mid], -3 * alpha, 0.02 * 3 * alpha);  // lattice sum error ~1.5 %
+  EXPECT_NEAR(norm(ps[F::acceleration][mid]), 0.0, 1e-9);
+  // de/dt = (p/rho^2) drho/dt
+  EXPECT_NEAR(ps[F::energy_rate][mid], 2.0 * ps[F::density_rate][mid], 1e-3 * 6 * alpha);
+}
