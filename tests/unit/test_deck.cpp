@@ -144,7 +144,7 @@ TEST(Deck, FullDeckIsReadAndRoundTrips) {
   EXPECT_EQ(c.materials[0].where, "full.toml:28 [materials.lead]");
   EXPECT_EQ(c.materials[1].def.params.get("rho0"), 0.001);
   ASSERT_EQ(c.bodies.size(), 4u);
-  EXPECT_EQ(c.bodies[0].lattice, "hcp");
+  EXPECT_EQ(c.bodies[0].lattice, "fcc");
   EXPECT_EQ(c.bodies[0].shape.hi.z, 3.0);
   EXPECT_EQ(c.bodies[0].density, 11.4);
   EXPECT_EQ(c.bodies[1].shape.kind, ShapeSpec::Kind::sphere);

@@ -173,7 +173,7 @@ void read_bodies(const Table& root, SimulationConfig& c) {
       g.length = k.number("length", kPositive);
     }
     s.spacing = b.number("spacing", kPositive);
-    s.lattice = b.choice("lattice", s.lattice, {"cubic", "hcp"});
+    s.lattice = b.choice("lattice", s.lattice, {"cubic", "fcc"});
     s.velocity = b.vec3("velocity", s.velocity);
     s.radial_velocity = b.number("radial_velocity", 0.0, kAny);
     s.radial_center = b.vec3("radial_center", s.radial_center);

@@ -2,8 +2,8 @@
 // Cell-grid neighbour search producing a half (Verlet) list: for every owned particle i, the
 // particles j with |x_i - x_j| < R_i + R_j, where j > i for owned j, or any ghost j. Each
 // interacting pair therefore appears exactly once, on the side of an owned particle.
-// Cells are the occupied cells of a uniform grid of edge max_k 2 R_k, kept as a sorted key array,
-// so memory is O(N) however sparse the particles are (fragments, removed gas).
+// A dense grid of edge R_max/2 (coarsened for sparse domains so it stays O(N)); each particle
+// scans the z-rows of cells overlapping the box of half-width R_i + R_max around it.
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -63,6 +63,9 @@ inline constexpr FieldSpec table[] = {
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, false, "de/dt from the pair loop"},
+  {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, false, "corrected SPH gradient of p (reconstruction)"},
+  {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, false, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
+  {"spin",                "1/us",   vec3, scratch, always,    false, false, false, "axial vector of skew(grad v) (Jaumann rate)"},
   {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, false, "largest pair signal speed, for the time-step vote"},
   {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, false, "v at the half step (integrator)"},
   {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, false, "rho at the half step (integrator)"},
@@ -128,6 +131,9 @@ inline constexpr auto reaction_progress = field<double>("reaction_progress");
 inline constexpr auto acceleration = field<Vec3>("acceleration");
 inline constexpr auto density_rate = field<double>("density_rate");
 inline constexpr auto energy_rate = field<double>("energy_rate");
+inline constexpr auto pressure_gradient = field<Vec3>("pressure_gradient");
+inline constexpr auto strain_rate = field<SymTensor3>("strain_rate");
+inline constexpr auto spin = field<Vec3>("spin");
 inline constexpr auto signal_speed = field<double>("signal_speed");
 inline constexpr auto velocity_half = field<Vec3>("velocity_half");
 inline constexpr auto density_half = field<double>("density_half");

@@ -3,6 +3,7 @@
 // same plan form serves symmetry planes (reflections), periodic boxes (translations) and, with
 // remote sources, MPI neighbours.
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "csph/particles/store.hpp"
@@ -24,6 +25,10 @@ struct HaloPlan {
   void apply(ParticleStore& ps) const {
     if (ps.n_ghost() != source.size()) ps.resize_ghosts(source.size());
     ps.fill_ghosts(source, transforms, transform_index);
+  }
+  // Only the listed fields (e.g. gradients computed after the first halo exchange).
+  void apply(ParticleStore& ps, std::initializer_list<int> fields) const {
+    ps.fill_ghosts(source, transforms, transform_index, fields);
   }
 };
 

@@ -137,10 +137,20 @@ void ParticleStore::compact_owned(std::span<const std::uint8_t> keep) {
 void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
                                 std::span<const GhostTransform> transform,
                                 std::span<const std::int32_t> transform_index) {
+  std::vector<int> all;
+  for (int k = 0; k < kFieldCount; ++k)
+    if (enabled_[k] && kFieldTable[k].halo) all.push_back(k);
+  fill_ghosts(source, transform, transform_index, all);
+}
+
+void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
+                                std::span<const GhostTransform> transform,
+                                std::span<const std::int32_t> transform_index,
+                                std::span<const int> fields) {
   const std::size_t ng = source.size();
   CSPH_REQUIRE(n_total_ == n_owned_ + ng, "ghost section does not match the halo plan");
-  for (int k = 0; k < kFieldCount; ++k) {
-    if (!enabled_[k] || !kFieldTable[k].halo) continue;
+  for (const int k : fields) {
+    if (!enabled_[k]) continue;
     const bool is_pos = kFieldTable[k].is_position;
     std::visit(
         [&](auto& v) {

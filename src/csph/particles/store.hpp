@@ -75,6 +75,8 @@ class ParticleStore {
   // For every halo field: ghost g (index >= n_owned) := transform(source[g - n_owned]).
   void fill_ghosts(std::span<const std::int32_t> source, std::span<const GhostTransform> transform,
                    std::span<const std::int32_t> transform_index);
+  void fill_ghosts(std::span<const std::int32_t> source, std::span<const GhostTransform> transform,
+                   std::span<const std::int32_t> transform_index, std::span<const int> fields);
 
   // Bytes per particle over all enabled fields (memory report).
   std::size_t bytes_per_particle() const;

@@ -8,7 +8,12 @@ namespace csph {
 
 namespace {
 
-template <class Kernel, class Solver>
+inline double minmod(double a, double b) {
+  if (a * b <= 0.0) return 0.0;
+  return std::abs(a) < std::abs(b) ? a : b;
+}
+
+template <class Kernel, bool Reconstruct, class Solver>
 PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws, Solver solve) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
@@ -20,6 +25,8 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
   const auto s = ps[F::hugoniot_slope];
   const auto h = ps[F::smoothing_length];
   const auto pf = ps[F::pressure_floor];
+  const auto gp = ps[F::pressure_gradient];
+  const auto sr = ps[F::strain_rate];
 
   const int nt = omp_get_max_threads();
   ws.buf.resize(static_cast<std::size_t>(nt));
@@ -48,8 +55,21 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
         const Vec3 e = (1.0 / r) * d;
         const double gw = -Kernel::grad(r, hij);
         const double ul = dot(vi, e), ur = dot(v[j], e);
-        const contact::Star st = solve(contact::Side{rhoi, ul, p[i], c[i], s[i]},
-                                       contact::Side{rho[j], ur, p[j], c[j], s[j]});
+        double pl = p[i], pr = p[j], ulr = ul, urr = ur;
+        if constexpr (Reconstruct) {
+          // Limited linear states at the contact point (E35); first order in strong compression
+          // (E36), where the Riemann solver's dissipation is wanted.
+          if (ul - ur < std::min(c[i], c[j]) / 3.0) {
+            const double half = 0.5 * r;
+            const double dp = 0.5 * (p[j] - p[i]), du = 0.5 * (ur - ul);
+            pl += minmod(dot(gp[i], e) * half, dp);
+            pr -= minmod(dot(gp[j], e) * half, dp);
+            ulr += minmod(dot(e, sr[i].dot(e)) * half, du);
+            urr -= minmod(dot(e, sr[j].dot(e)) * half, du);
+          }
+        }
+        const contact::Star st = solve(contact::Side{rhoi, ulr, pl, c[i], s[i]},
+                                       contact::Side{rho[j], urr, pr, c[j], s[j]});
         // The linear-Hugoniot wave curves continue into tension; a contact carries no more
         // tension than the weaker side allows (a gas none: physics-notes section 4, caution 1).
         const double pstar = std::max(st.p, std::max(pf[i], pf[j]));
@@ -100,16 +120,23 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
   return {npairs};
 }
 
+template <class Kernel, bool Reconstruct>
+PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
+                      PairWorkspace& ws) {
+  if (opt.solver == contact::SolverKind::acoustic)
+    return pair_rates<Kernel, Reconstruct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+      return contact::acoustic(l, r);
+    });
+  return pair_rates<Kernel, Reconstruct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+    return contact::dukowicz(l, r);
+  });
+}
+
 template <class Kernel>
 PairStats with_kernel(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                       PairWorkspace& ws) {
-  if (opt.solver == contact::SolverKind::acoustic)
-    return pair_rates<Kernel>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
-      return contact::acoustic(l, r);
-    });
-  return pair_rates<Kernel>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
-    return contact::dukowicz(l, r);
-  });
+  if (opt.reconstruct) return with_solver<Kernel, true>(ps, nl, opt, ws);
+  return with_solver<Kernel, false>(ps, nl, opt, ws);
 }
 
 }  // namespace

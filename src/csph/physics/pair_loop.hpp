@@ -19,6 +19,7 @@ namespace csph {
 struct PairOptions {
   kernels::KernelKind kernel = kernels::KernelKind::wendland_c2;
   contact::SolverKind solver = contact::SolverKind::dukowicz;
+  bool reconstruct = false;  // needs pressure_gradient and strain_rate (physics/gradients.hpp)
 };
 
 struct PairStats {
@@ -32,7 +33,8 @@ struct PairWorkspace {
 
 // Computes acceleration, density_rate, energy_rate and signal_speed for the owned particles from
 // the cached state of owned and ghost particles. Reads: position, velocity, mass, density,
-// pressure, sound_speed, hugoniot_slope, smoothing_length.
+// pressure, sound_speed, hugoniot_slope, pressure_floor, smoothing_length, and with
+// reconstruct pressure_gradient and strain_rate.
 PairStats compute_pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                              PairWorkspace& ws);
 

@@ -23,7 +23,7 @@ struct BodySpec {
   std::string material;  // name of a [materials.NAME] table
   ShapeSpec shape;
   double spacing = 0;    // lattice spacing, mm
-  std::string lattice = "cubic";  // "cubic" or "hcp"
+  std::string lattice = "cubic";  // "cubic" or "fcc"
   Vec3 velocity{};       // uniform initial velocity, km/s
   double radial_velocity = 0;  // added v = radial_velocity * (x - center)/|x - center| (Noh)
   Vec3 radial_center{};

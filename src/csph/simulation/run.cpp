@@ -1,15 +1,12 @@
 // The run driver: output schedule, checkpoints, signals, progress line, log and summary.
 #include <fmt/format.h>
-#include <sys/resource.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <csignal>
-#include <cmath>
-#include <filesystem>
-#include <nlohmann/json.hpp>
 #include <omp.h>
-#include <sstream>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "csph/io/checkpoint.hpp"
 #include "csph/io/hdf5_file.hpp"
@@ -30,6 +27,18 @@ SnapshotMeta make_meta(const Simulation& s) {
   m.deck_toml = s.config().resolved_toml;
   return m;
 }
+
+// Thread count a checkpoint was written with (0 if unknown).
+int checkpoint_threads(const std::string& path) {
+  try {
+    const h5::File f = h5::File::open_read(path);
+    const h5::Id state = f.open_group(f.root(), "state");
+    const h5::Id integers = f.open_group(state, "integers");
+    return static_cast<int>(f.read_attr_i64(integers, "threads"));
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
 }  // namespace
 
 void Simulation::log(const std::string& line) {
@@ -39,12 +48,14 @@ void Simulation::log(const std::string& line) {
 void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   out_dir_ = dir;
   std::error_code ec;
-  fs::create_directories(fs::path(dir) / "snapshots", ec);
-  fs::create_directories(fs::path(dir) / "checkpoints", ec);
+  for (const char* sub : {"snapshots", "checkpoints"})
+    if (!ec) fs::create_directories(fs::path(dir) / sub, ec);
   const fs::path probe = fs::path(dir) / ".csph_write_test";
   {
     std::ofstream t(probe);
-    if (ec || !t) throw InputError(fmt::format("output directory '{}' cannot be created or written", dir));
+    if (ec || !t)
+      throw InputError(fmt::format("output directory '{}' cannot be created or written{}", dir,
+                                   ec ? " (" + ec.message() + ")" : std::string()));
   }
   fs::remove(probe, ec);
   log_.open(fs::path(dir) / "log.txt", restarting ? std::ios::app : std::ios::trunc);
@@ -53,15 +64,19 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   const fs::path pcsv = fs::path(dir) / "probes.csv";
   if (restarting) {
     xdmf_->load_existing(t_);
-    // Keep probe rows up to the checkpoint time; later ones are recomputed.
+    // Keep the header and the rows up to the checkpoint time; later ones are recomputed. Rows
+    // carry the time rounded to 9 digits, so compare with t rounded the same way.
+    const double t_row = std::strtod(fmt::format("{:.9g}", t_).c_str(), nullptr);
     std::vector<std::string> keep;
     std::ifstream in(pcsv);
     for (std::string l; std::getline(in, l);)
-      if (keep.empty() || std::strtod(l.c_str(), nullptr) <= t_) keep.push_back(l);
+      if (keep.empty() || std::strtod(l.c_str(), nullptr) <= t_row) keep.push_back(l);
     in.close();
-    probes_csv_.open(pcsv, std::ios::trunc);
-    for (const auto& l : keep) probes_csv_ << l << '\n';
-    if (keep.empty() && !probes_.empty()) probes_csv_ << probes_.header() << '\n';
+    if (!probes_.empty()) {
+      probes_csv_.open(pcsv, std::ios::trunc);
+      if (keep.empty() || keep.front() != probes_.header()) keep.assign(1, probes_.header());
+      for (const auto& l : keep) probes_csv_ << l << '\n';
+    }
   } else if (!probes_.empty()) {
     probes_csv_.open(pcsv, std::ios::trunc);
     probes_csv_ << probes_.header() << '\n';
@@ -73,7 +88,20 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   for (std::size_t m = 0; m < cfg_.materials.size(); ++m)
     log(fmt::format("material {} '{}': eos {} ({})", m, cfg_.materials[m].def.name,
                     cfg_.materials[m].def.eos, cfg_.materials[m].def.source));
-  log(restarting ? fmt::format("restart at t = {} us, step {}", t_, step_) : "fresh start");
+  if (!restarting) {
+    log("fresh start");
+    return;
+  }
+  log(fmt::format("restart from {} at t = {} us, step {}", last_checkpoint_, t_, step_));
+  const int ck_threads = checkpoint_threads(last_checkpoint_);
+  if (ck_threads > 0 && ck_threads != omp_get_max_threads()) {
+    const std::string note = fmt::format(
+        "note: the checkpoint was written with {} threads, this run has {}: the continuation is "
+        "not bitwise identical to the uninterrupted run (use --threads {})",
+        ck_threads, omp_get_max_threads(), ck_threads);
+    log(note);
+    fmt::print(stderr, "{}\n", note);
+  }
 }
 
 void Simulation::write_snapshot_now() {
@@ -141,19 +169,21 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   dt_vote_prev_ = S("dt_vote_prev");
   next_every_ = S("next_every");
   next_ckpt_time_ = S("next_ckpt_time");
-  initial_ = {S("initial_mass"), {S("initial_px"), S("initial_py"), S("initial_pz")},
-              S("initial_kinetic"), S("initial_internal")};
-  removed_.removed = {S("removed_mass"), {S("removed_px"), S("removed_py"), S("removed_pz")},
-                      S("removed_kinetic"), S("removed_internal")};
+  initial_ = {S("initial_mass"),
+              {S("initial_px"), S("initial_py"), S("initial_pz")},
+              S("initial_kinetic"),
+              S("initial_internal")};
+  removed_.removed = {S("removed_mass"),
+                      {S("removed_px"), S("removed_py"), S("removed_pz")},
+                      S("removed_kinetic"),
+                      S("removed_internal")};
   step_ = I("step");
   snapshot_index_ = static_cast<std::size_t>(I("snapshot_index"));
   next_time_index_ = static_cast<std::size_t>(I("next_time_index"));
   particles_initial_ = static_cast<std::size_t>(I("particles_initial"));
   removed_.count = I("removed_count");
   pairs_total_ = I("pairs_total");
-  if (I("threads") != omp_get_max_threads())
-    log(fmt::format("note: checkpoint written with {} threads, running with {}: the continuation "
-                    "is not bitwise identical", I("threads"), omp_get_max_threads()));
+  I("threads");  // required; open_run_dir compares it with this run's thread count
   for (const auto& m : materials_)
     for (int f : m->required_fields()) ps_.enable(f);
   std::vector<ProbeDef> defs;
@@ -163,15 +193,20 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
     defs.push_back(std::move(d));
   }
   probes_.init(std::move(defs), ps_);
-  if (auto it = ck.state.strings.find("probes"); it != ck.state.strings.end()) probes_.load_state(it->second);
+  if (auto it = ck.state.strings.find("probes"); it != ck.state.strings.end())
+    probes_.load_state(it->second);
   vote_.dt = dt_;
+  if (auto it = ck.state.strings.find("vote_limiter"); it != ck.state.strings.end())
+    vote_.limiter = it->second;
   force_rebuild_ = true;
+  last_checkpoint_ = path;  // named by a failure before this run writes its own
 }
 
 double Simulation::next_output_time() const {
   double t = cfg_.run.t_end;
   const auto& o = cfg_.output;
-  if (next_time_index_ < o.snapshot_times.size()) t = std::min(t, o.snapshot_times[next_time_index_]);
+  if (next_time_index_ < o.snapshot_times.size())
+    t = std::min(t, o.snapshot_times[next_time_index_]);
   if (o.snapshot_every > 0) t = std::min(t, next_every_);
   if (o.checkpoint_every > 0) t = std::min(t, next_ckpt_time_);
   return t;
@@ -180,9 +215,9 @@ double Simulation::next_output_time() const {
 std::string read_deck_from_file(const std::string& h5_path) {
   const h5::File f = h5::File::open_read(h5_path);
   if (!f.has_attr(f.root(), "deck"))
-    throw InputError(fmt::format("{}: not a csph snapshot or checkpoint (no deck attribute)", h5_path));
+    throw InputError(
+        fmt::format("{}: not a csph snapshot or checkpoint (no deck attribute)", h5_path));
   return f.read_attr_string(f.root(), "deck");
 }
-
 
 }  // namespace csph

@@ -1,5 +1,6 @@
 // Simulation::run: the loop over steps with output, checkpoints, progress and signals.
 #include <fmt/format.h>
+#include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -7,8 +8,8 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
-#include <omp.h>
 
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
@@ -19,7 +20,34 @@ namespace csph {
 
 namespace {
 std::atomic<int> g_signal{0};
-extern "C" void csph_on_signal(int sig) { g_signal.store(sig); }
+extern "C" void csph_on_signal(int sig) {
+  g_signal.store(sig);
+}
+
+// SIGINT and SIGTERM set g_signal while run() is active; the loop then writes a checkpoint and
+// stops. The handler is one-shot (SA_RESETHAND): a second signal of the same kind takes the
+// default action, so a user can always stop the process at once.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    struct sigaction sa {};
+    sa.sa_handler = csph_on_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND | SA_RESTART;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
 
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
@@ -34,45 +62,70 @@ std::size_t peak_rss_bytes() {
   getrusage(RUSAGE_SELF, &ru);
   return static_cast<std::size_t>(ru.ru_maxrss) * 1024;
 }
+
+// The first multiple of `every` later than t + eps. Output times are multiples of their
+// interval, not a running sum: no drift, and an interval far below eps cannot stall the loop.
+double next_multiple(double t, double every, double eps) {
+  const double n = (std::floor((t + eps) / every) + 1.0) * every;
+  if (n > t + eps) return n;
+  const double n2 = n + every;
+  return n2 > t + eps ? n2 : std::nextafter(t + eps, std::numeric_limits<double>::infinity());
+}
+
+const char* status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::completed:
+      return "completed";
+    case RunStatus::interrupted:
+      return "interrupted";
+    case RunStatus::failed:
+      return "failed";
+  }
+  return "failed";
+}
 }  // namespace
 
 RunStatus Simulation::run(const std::string& out_dir) {
   const bool restarting = step_ > 0 || t_ > 0;
   open_run_dir(out_dir, restarting);
   g_signal.store(0);
-  auto old_int = std::signal(SIGINT, csph_on_signal);
-  auto old_term = std::signal(SIGTERM, csph_on_signal);
+  const SignalGuard signals;
   const auto& o = cfg_.output;
   const double t_end = cfg_.run.t_end;
   const double eps_t = 1e-12 * std::max(1.0, t_end);
-  if (!restarting) {
-    next_every_ = o.snapshot_every > 0 ? 0.0 : 0.0;
-    next_ckpt_time_ = o.checkpoint_every > 0 ? o.checkpoint_every : 0.0;
-    while (next_time_index_ < o.snapshot_times.size() && o.snapshot_times[next_time_index_] <= eps_t) {
-      ++next_time_index_;
-    }
-    write_snapshot_now();  // initial state
-    if (o.snapshot_every > 0) next_every_ = o.snapshot_every;
-    if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_, true);
-  }
+  const double t_start = t_;
   wall_start_ = wall_seconds();
   double last_progress = wall_start_, last_ckpt_wall = wall_start_;
-  const std::int64_t step0 = step_;
   const bool tty = isatty(2);
   RunStatus status = RunStatus::completed;
   std::string message;
   auto checkpoint = [&]() {
     static const int ph = timer_.phase("output");
     PhaseTimer::Scope s(timer_, ph);
-    const std::string p = (fs::path(out_dir_) / "checkpoints" / fmt::format("ckpt_{:06}.h5", step_)).string();
+    const std::string p =
+        (fs::path(out_dir_) / "checkpoints" / fmt::format("ckpt_{:06}.h5", step_)).string();
     write_checkpoint_file(p);
     log(fmt::format("checkpoint {} at t = {:.6g} us (step {})", p, t_, step_));
     last_ckpt_wall = wall_seconds();
   };
   try {
+    if (!restarting) {
+      next_every_ = o.snapshot_every > 0 ? next_multiple(0.0, o.snapshot_every, eps_t) : 0.0;
+      next_ckpt_time_ =
+          o.checkpoint_every > 0 ? next_multiple(0.0, o.checkpoint_every, eps_t) : 0.0;
+      while (next_time_index_ < o.snapshot_times.size() &&
+             o.snapshot_times[next_time_index_] <= eps_t)
+        ++next_time_index_;
+      write_snapshot_now();  // initial state
+      if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_, true);
+    }
     while (t_ < t_end - eps_t) {
-      if (cfg_.run.max_steps > 0 && step_ - step0 >= cfg_.run.max_steps) {
-        message = fmt::format("stopped at max_steps = {}", cfg_.run.max_steps);
+      // max_steps counts from the start of the run, not of this process, so that a restarted
+      // run stops where the uninterrupted one does; the stop is resumable.
+      if (cfg_.run.max_steps > 0 && step_ >= cfg_.run.max_steps) {
+        checkpoint();
+        message = fmt::format("stopped at max_steps = {} (t = {:.6g} us); checkpoint {}",
+                              cfg_.run.max_steps, t_, last_checkpoint_);
         break;
       }
       const double t_next = next_output_time();
@@ -84,61 +137,67 @@ RunStatus Simulation::run(const std::string& out_dir) {
       particle_steps_ += static_cast<std::int64_t>(ps_.n_owned());
       if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_);
       bool snap = false;
-      while (next_time_index_ < o.snapshot_times.size() && o.snapshot_times[next_time_index_] <= t_ + eps_t) {
+      while (next_time_index_ < o.snapshot_times.size() &&
+             o.snapshot_times[next_time_index_] <= t_ + eps_t) {
         ++next_time_index_;
         snap = true;
       }
       if (o.snapshot_every > 0 && t_ >= next_every_ - eps_t) {
         snap = true;
-        while (next_every_ <= t_ + eps_t) next_every_ += o.snapshot_every;
+        next_every_ = next_multiple(t_, o.snapshot_every, eps_t);
       }
-      if (o.final_snapshot && t_ >= t_end - eps_t) snap = true;
+      const bool done = t_ >= t_end - eps_t;
+      if (o.final_snapshot && done) snap = true;
       if (snap) write_snapshot_now();
       const double now = wall_seconds();
       bool ckpt = false;
       if (o.checkpoint_every > 0 && t_ >= next_ckpt_time_ - eps_t) {
         ckpt = true;
-        while (next_ckpt_time_ <= t_ + eps_t) next_ckpt_time_ += o.checkpoint_every;
+        next_ckpt_time_ = next_multiple(t_, o.checkpoint_every, eps_t);
       }
-      if (o.checkpoint_every_minutes > 0 && now - last_ckpt_wall > 60.0 * o.checkpoint_every_minutes) ckpt = true;
-      if (ckpt && t_ < t_end - eps_t) checkpoint();
-      if (now - last_progress >= o.progress_every_seconds || t_ >= t_end - eps_t) {
+      if (o.checkpoint_every_minutes > 0 &&
+          now - last_ckpt_wall > 60.0 * o.checkpoint_every_minutes)
+        ckpt = true;
+      const bool interrupted = g_signal.load() != 0 && !done;
+      if (ckpt && !done && !interrupted) checkpoint();
+      if (now - last_progress >= o.progress_every_seconds || done || interrupted) {
         last_progress = now;
         const double el = now - wall_start_;
         const double rate = el > 0 ? static_cast<double>(particle_steps_) / el : 0;
-        const double eta = t_ > 0 ? el * (t_end - t_) / std::max(t_ - 0.0, 1e-300) : 0;
+        const double eta = t_ > t_start ? el * (t_end - t_) / (t_ - t_start) : -1.0;
         const std::string line = fmt::format(
             "step {:>8}  t {:.4g}/{:.4g} us  dt {:.3e} ({})  N {}  ETA {}  {:.3g} particle-steps/s",
-            step_, t_, t_end, dt_, vote_.limiter, ps_.n_owned(), hms(restarting ? 0 : eta), rate);
-        if (tty) fmt::print(stderr, "\r{}   ", line);
-        else fmt::print(stderr, "{}\n", line);
+            step_, t_, t_end, dt_, vote_.limiter, ps_.n_owned(), hms(eta), rate);
+        if (tty)
+          fmt::print(stderr, "\r{}   ", line);
+        else
+          fmt::print(stderr, "{}\n", line);
         log(line);
       }
-      if (g_signal.load() != 0) {
+      if (interrupted) {
         checkpoint();
         status = RunStatus::interrupted;
-        message = fmt::format("interrupted by signal {} at t = {:.6g} us; checkpoint {}",
-                              g_signal.load(), t_, last_checkpoint_);
+        message = fmt::format("interrupted by signal {} at t = {:.6g} us (step {}); checkpoint {}",
+                              g_signal.load(), t_, step_, last_checkpoint_);
         break;
       }
     }
-  } catch (const RuntimeFailure& e) {
+  } catch (const std::exception& e) {
     status = RunStatus::failed;
-    message = e.what();
-    if (!last_checkpoint_.empty()) message += fmt::format(" (last checkpoint: {})", last_checkpoint_);
+    message = dynamic_cast<const RuntimeFailure*>(&e) != nullptr
+                  ? std::string(e.what())
+                  : fmt::format("internal error: {}", e.what());
+    message += last_checkpoint_.empty() ? std::string(" (no checkpoint written)")
+                                        : fmt::format(" (last checkpoint: {})", last_checkpoint_);
   }
   if (tty) fmt::print(stderr, "\n");
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
   wall_run_ = wall_seconds() - wall_start_;
   if (!message.empty()) {
     log(message);
-    fmt::print(stderr, "{}\n", message);
+    fmt::print(stderr, "{}{}\n", status == RunStatus::failed ? "runtime failure: " : "", message);
   }
   log(fmt::format("finished: status {}, t = {:.6g} us, {} steps, {:.3g} s wall",
-                  status == RunStatus::completed ? "completed"
-                  : status == RunStatus::interrupted ? "interrupted" : "failed",
-                  t_, step_, wall_run_));
+                  status_name(status), t_, step_, wall_run_));
   write_summary(status, message);
   return status;
 }
@@ -155,7 +214,7 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   j["git"] = build::git;
   j["deck"] = cfg_.deck_path;
   j["title"] = cfg_.meta.title;
-  j["status"] = st == RunStatus::completed ? "completed" : st == RunStatus::interrupted ? "interrupted" : "failed";
+  j["status"] = status_name(st);
   if (!message.empty()) j["message"] = message;
   j["t"] = t_;
   j["t_end"] = cfg_.run.t_end;
@@ -166,11 +225,13 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   j["threads"] = omp_get_max_threads();
   j["ranks"] = 1;
   j["wall_seconds"] = wall_run_;
-  j["particle_steps_per_second"] = wall_run_ > 0 ? static_cast<double>(particle_steps_) / wall_run_ : 0.0;
+  j["particle_steps_per_second"] =
+      wall_run_ > 0 ? static_cast<double>(particle_steps_) / wall_run_ : 0.0;
   j["neighbour_rebuilds"] = rebuilds_;
   j["interacting_pairs_total"] = pairs_total_;
-  json ph;
-  for (std::size_t k = 0; k < timer_.names().size(); ++k) ph[timer_.names()[k]] = timer_.seconds()[k];
+  json ph = json::object();
+  for (std::size_t k = 0; k < timer_.names().size(); ++k)
+    ph[timer_.names()[k]] = timer_.seconds()[k];
   j["phase_seconds"] = ph;
   json c;
   c["mass_relative_error"] = std::abs(now.mass + r.mass - m0) / m0;
@@ -182,7 +243,18 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   j["conservation"] = c;
   j["memory_peak_bytes"] = peak_rss_bytes();
   j["bytes_per_particle_fields"] = ps_.bytes_per_particle();
-  std::ofstream(fs::path(out_dir_) / "summary.json") << j.dump(2) << '\n';
+  // Written atomically, so that a reader never sees half a file; invalid UTF-8 (a deck path
+  // from argv) is replaced rather than thrown on. Non-finite numbers (a failed run) are null.
+  const fs::path path = fs::path(out_dir_) / "summary.json";
+  const fs::path tmp = fs::path(out_dir_) / "summary.json.tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << j.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
+    if (!out) fmt::print(stderr, "warning: cannot write {}\n", tmp.string());
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) fmt::print(stderr, "warning: cannot write {}: {}\n", path.string(), ec.message());
 }
 
 }  // namespace csph

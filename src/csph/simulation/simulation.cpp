@@ -8,6 +8,7 @@
 
 #include "csph/io/checkpoint.hpp"
 #include "csph/physics/ghosts.hpp"
+#include "csph/physics/gradients.hpp"
 #include "csph/setup/fill.hpp"
 
 namespace csph {
@@ -17,12 +18,14 @@ Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
                                                         : kernels::KernelKind::wendland_c2;
   pair_opt_.solver = cfg_.run.riemann == "acoustic" ? contact::SolverKind::acoustic
                                                      : contact::SolverKind::dukowicz;
+  pair_opt_.reconstruct = cfg_.run.reconstruction == "muscl";
   int_opt_ = {cfg_.run.cfl, cfg_.run.h_factor, cfg_.run.dt_max, cfg_.run.dt_growth,
               cfg_.run.density_change};
   ph_nb_ = timer_.phase("neighbours");
   ph_int_ = timer_.phase("integrate");
   ph_mat_ = timer_.phase("materials");
   ph_halo_ = timer_.phase("halo");
+  ph_grad_ = timer_.phase("gradients");
   ph_pair_ = timer_.phase("pair loop");
   build_materials();
 }
@@ -63,15 +66,16 @@ void Simulation::initialize() {
 // --- the step --------------------------------------------------------------------------------
 
 void Simulation::step() {
-  if (needs_rebuild()) {
-    PhaseTimer::Scope s(timer_, ph_nb_);
-    rebuild();
-  }
   {
     PhaseTimer::Scope s(timer_, ph_int_);
     kick_drift_predict(ps_, dt_, int_opt_);
   }
-  evaluate_rates();  // phases: materials, halo, pair loop
+  // After the drift: the list must cover the positions the pair loop sees.
+  if (needs_rebuild()) {
+    PhaseTimer::Scope s(timer_, ph_nb_);
+    rebuild();
+  }
+  evaluate_rates();  // phases: materials, (gradients), halo, pair loop
   {
     PhaseTimer::Scope s(timer_, ph_int_);
     correct(ps_, dt_, int_opt_);
@@ -94,6 +98,14 @@ void Simulation::evaluate_rates() {
   {
     PhaseTimer::Scope s(timer_, ph_halo_);
     halo_.apply(ps_);
+  }
+  if (pair_opt_.reconstruct) {
+    {
+      PhaseTimer::Scope s(timer_, ph_grad_);
+      compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_);
+    }
+    PhaseTimer::Scope s(timer_, ph_halo_);
+    halo_.apply(ps_, {F::pressure_gradient.index, F::strain_rate.index});
   }
   PhaseTimer::Scope s(timer_, ph_pair_);
   pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_).interacting_pairs;

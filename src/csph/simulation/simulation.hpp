@@ -71,7 +71,7 @@ class Simulation {
   PairWorkspace pair_ws_;
   IntegratorOptions int_opt_;
   PhaseTimer timer_;
-  int ph_nb_ = 0, ph_int_ = 0, ph_mat_ = 0, ph_halo_ = 0, ph_pair_ = 0;
+  int ph_nb_ = 0, ph_int_ = 0, ph_mat_ = 0, ph_halo_ = 0, ph_grad_ = 0, ph_pair_ = 0;
   RemovedLedger removed_;
   ProbeSet probes_;
 

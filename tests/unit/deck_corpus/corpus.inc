@@ -47,7 +47,7 @@ c_floor = 0.2
 material = "lead"
 shape = { box = { lo = [0, 0, 0], hi = [1.0, 2.0, 3.0] } }
 spacing = 0.1
-lattice = "hcp"
+lattice = "fcc"
 velocity = [0.5, 0, -0.25]
 density = 11.4
 

@@ -10,7 +10,7 @@ namespace csph {
 namespace {
 
 // Binds a point-wise law to the model interface; update() stays in EosModel (one virtual call
-// per particle is cheap next to the pair loop, see docs/performance.md).
+// per particle is cheap next to the pair loop).
 template <class Law>
 class PointwiseEos final : public EosModel {
  public:

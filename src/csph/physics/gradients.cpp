@@ -1,0 +1,116 @@
+#include "csph/physics/gradients.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace csph {
+
+namespace {
+
+constexpr int kStride = 18;  // M (6: xx yy zz xy yz zx), G_p (3), K (9, row-major a,b)
+
+bool invert_sym(const double m[6], double inv[6]) {
+  const double xx = m[0], yy = m[1], zz = m[2], xy = m[3], yz = m[4], zx = m[5];
+  const double c00 = yy * zz - yz * yz, c01 = zx * yz - xy * zz, c02 = xy * yz - yy * zx;
+  const double det = xx * c00 + xy * c01 + zx * c02;
+  // M = I for a full neighbourhood; a small determinant means a one-sided or sparse one.
+  if (!(det > 0.05)) return false;
+  const double id = 1.0 / det;
+  inv[0] = c00 * id;
+  inv[1] = (xx * zz - zx * zx) * id;
+  inv[2] = (xx * yy - xy * xy) * id;
+  inv[3] = c01 * id;
+  inv[4] = (xy * zx - xx * yz) * id;
+  inv[5] = c02 * id;
+  return true;
+}
+
+template <class Kernel>
+void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
+  const std::size_t n = ps.n_owned();
+  const auto x = ps[F::position];
+  const auto v = ps[F::velocity];
+  const auto m = ps[F::mass];
+  const auto rho = ps[F::density];
+  const auto p = ps[F::pressure];
+  const auto h = ps[F::smoothing_length];
+  const int nt = omp_get_max_threads();
+  ws.buf.resize(static_cast<std::size_t>(nt));
+
+#pragma omp parallel
+  {
+    std::vector<double>& b = ws.buf[static_cast<std::size_t>(omp_get_thread_num())];
+    b.assign(kStride * n, 0.0);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 xi = x[i], vi = v[i];
+      const double hi = h[i], pi = p[i], Vi = m[i] / rho[i];
+      double* bi = &b[kStride * i];
+      for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+        const Vec3 d = x[j] - xi;
+        const double r2 = norm2(d);
+        const double hij = 0.5 * (hi + h[j]);
+        const double supp = kernels::kSupport * hij;
+        if (r2 >= supp * supp) continue;
+        const double r = std::sqrt(r2);
+        const Vec3 e = (1.0 / r) * d;
+        const double gw = -Kernel::grad(r, hij);
+        const double Vj = m[j] / rho[j];
+        const double mm[6] = {e.x * e.x, e.y * e.y, e.z * e.z, e.x * e.y, e.y * e.z, e.z * e.x};
+        const double dp = p[j] - pi;
+        const Vec3 dv = v[j] - vi;
+        // Both sides see the same r e (x) e and (f_j - f_i) e: the j side gets V_i instead of V_j.
+        const double wi = Vj * gw, wj = Vi * gw;
+        for (int c = 0; c < 6; ++c) bi[c] += wi * r * mm[c];
+        for (int c = 0; c < 3; ++c) bi[6 + c] += wi * dp * e[c];
+        for (int a = 0; a < 3; ++a)
+          for (int c = 0; c < 3; ++c) bi[9 + 3 * a + c] += wi * dv[a] * e[c];
+        if (j < n) {
+          double* bj = &b[kStride * j];
+          for (int c = 0; c < 6; ++c) bj[c] += wj * r * mm[c];
+          for (int c = 0; c < 3; ++c) bj[6 + c] += wj * dp * e[c];
+          for (int a = 0; a < 3; ++a)
+            for (int c = 0; c < 3; ++c) bj[9 + 3 * a + c] += wj * dv[a] * e[c];
+        }
+      }
+    }
+  }
+
+  auto gp = ps[F::pressure_gradient];
+  auto sr = ps[F::strain_rate];
+  auto sp = ps[F::spin];
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double s[kStride] = {};
+    for (int t = 0; t < nt; ++t) {
+      const double* bi = &ws.buf[static_cast<std::size_t>(t)][kStride * i];
+      for (int c = 0; c < kStride; ++c) s[c] += bi[c];
+    }
+    double inv[6] = {1, 1, 1, 0, 0, 0};
+    if (!invert_sym(s, inv)) inv[0] = inv[1] = inv[2] = 1, inv[3] = inv[4] = inv[5] = 0;
+    const double Mi[3][3] = {{inv[0], inv[3], inv[5]}, {inv[3], inv[1], inv[4]}, {inv[5], inv[4], inv[2]}};
+    Vec3 g{};
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) g[a] += Mi[a][c] * s[6 + c];
+    double L[3][3] = {};
+    for (int a = 0; a < 3; ++a)
+      for (int b2 = 0; b2 < 3; ++b2)
+        for (int c = 0; c < 3; ++c) L[a][b2] += s[9 + 3 * a + c] * Mi[c][b2];
+    gp[i] = g;
+    sr[i] = {L[0][0], L[1][1], L[2][2], 0.5 * (L[0][1] + L[1][0]), 0.5 * (L[1][2] + L[2][1]),
+             0.5 * (L[2][0] + L[0][2])};
+    sp[i] = {0.5 * (L[2][1] - L[1][2]), 0.5 * (L[0][2] - L[2][0]), 0.5 * (L[1][0] - L[0][1])};
+  }
+}
+
+}  // namespace
+
+void compute_gradients(ParticleStore& ps, const NeighborList& nl, kernels::KernelKind kernel,
+                       PairWorkspace& ws) {
+  if (kernel == kernels::KernelKind::cubic_spline) return gradients<kernels::CubicSpline>(ps, nl, ws);
+  gradients<kernels::WendlandC2>(ps, nl, ws);
+}
+
+}  // namespace csph

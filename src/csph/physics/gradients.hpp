@@ -1,0 +1,19 @@
+#pragma once
+// REFERENCES: physics-notes.md section 6 (reconstruction at the contact, kernel-gradient
+// correction); docs/equations.md (E34).
+// Corrected SPH gradients of pressure and velocity for every owned particle:
+//   M_i   = sum_j V_j r_ij |W'| e (x) e                    (moment matrix, = I in the continuum)
+//   grad p_i = M_i^-1 sum_j V_j (p_j - p_i) |W'| e             (exact for linear fields)
+//   L_i   = [sum_j V_j (v_j - v_i) (x) |W'| e] M_i^-1         (L_ab = d v_a / d x_b)
+// with V_j = m_j / rho_j and gW at h_ij = (h_i + h_j)/2. Where M is ill-conditioned (free
+// surfaces, isolated particles) the uncorrected sums are used. Writes pressure_gradient,
+// strain_rate = sym(L) and spin (axial vector of skew(L)).
+#include "csph/neighbors/neighbor_list.hpp"
+#include "csph/physics/pair_loop.hpp"
+
+namespace csph {
+
+void compute_gradients(ParticleStore& ps, const NeighborList& nl, kernels::KernelKind kernel,
+                       PairWorkspace& ws);
+
+}  // namespace csph
