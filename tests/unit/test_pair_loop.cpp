@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "csph/physics/gradients.hpp"
 #include "csph/physics/pair_loop.hpp"
 
 using namespace csph;
@@ -25,15 +26,27 @@ void random_state(ParticleStore& ps, std::size_t n, unsigned seed) {
   }
 }
 
-void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel) {
+void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel,
+                        bool correct = false, bool reconstruct = false) {
   ParticleStore ps;
   random_state(ps, 2000, 5);
+  std::mt19937 g(9);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    // Arbitrary symmetric corrections and slopes: conservation must not depend on them.
+    ps[F::kernel_correction][i] = {1 + 0.3 * U(g), 1 + 0.3 * U(g), 1 + 0.3 * U(g), 0.2 * U(g), 0.2 * U(g), 0.2 * U(g)};
+    ps[F::pressure_gradient][i] = {U(g), U(g), U(g)};
+    ps[F::strain_rate][i] = {U(g), U(g), U(g), U(g), U(g), U(g)};
+  }
   std::vector<double> r(ps.size());
   for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
   NeighborList nl;
   build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
   PairWorkspace ws;
-  const PairStats st = compute_pair_rates(ps, nl, {kernel, solver}, ws);
+  PairOptions opt{kernel, solver};
+  opt.correct = correct;
+  opt.reconstruct = reconstruct;
+  const PairStats st = compute_pair_rates(ps, nl, opt, ws);
   EXPECT_GT(st.interacting_pairs, 10000);
   Vec3 P{};
   double E = 0, Pscale = 0, Escale = 0;
@@ -53,6 +66,9 @@ void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel) 
 
 TEST(PairLoop, DukowiczConservesMomentumAndEnergyToRoundOff) {
   check_conservation(contact::SolverKind::dukowicz, kernels::KernelKind::wendland_c2);
+}
+TEST(PairLoop, CorrectedReconstructedPairTermsConserveToRoundOff) {
+  check_conservation(contact::SolverKind::dukowicz, kernels::KernelKind::wendland_c2, true, true);
 }
 TEST(PairLoop, AcousticConservesMomentumAndEnergyToRoundOff) {
   check_conservation(contact::SolverKind::acoustic, kernels::KernelKind::cubic_spline);
@@ -119,4 +135,41 @@ TEST(PairLoop, UniformExpansionOnLatticeGivesMinusRhoDivV) {
   EXPECT_NEAR(norm(ps[F::acceleration][mid]), 0.0, 1e-9);
   // de/dt = (p/rho^2) drho/dt
   EXPECT_NEAR(ps[F::energy_rate][mid], 2.0 * ps[F::density_rate][mid], 1e-3 * 6 * alpha);
+}
+
+// With the kernel-gradient correction the continuity rate is exact for a linear velocity field
+// even on an anisotropic lattice (layers compressed 2.5x along x, as behind a planar shock).
+TEST(PairLoop, CorrectedContinuityIsExactOnAnisotropicLattice) {
+  ParticleStore ps;
+  const int nx = 24, n = 8;  // interior particles and their neighbours have full support
+  const double dx = 0.04, dy = 0.1, alpha = 0.01;
+  ps.resize_owned(static_cast<std::size_t>(nx * n * n));
+  std::size_t i = 0;
+  for (int a = 0; a < nx; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c, ++i) {
+        const Vec3 x{a * dx, b * dy, c * dy};
+        ps[F::position][i] = x;
+        ps[F::velocity][i] = Vec3{alpha * x.x, 0.5 * alpha * x.y, 0.0};
+        ps[F::mass][i] = dx * dy * dy;
+        ps[F::density][i] = 1.0;
+        ps[F::pressure][i] = 2.0;
+        ps[F::sound_speed][i] = 1.0;
+        ps[F::hugoniot_slope][i] = 1.2;
+        ps[F::pressure_floor][i] = 0.0;
+        ps[F::smoothing_length][i] = 1.2 * std::cbrt(dx * dy * dy);
+      }
+  std::vector<double> r(ps.size(), ps[F::smoothing_length][0]);
+  NeighborList nl;
+  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  PairWorkspace ws;
+  compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
+  PairOptions opt;
+  opt.correct = true;
+  compute_pair_rates(ps, nl, opt, ws);
+  const std::size_t mid = static_cast<std::size_t>((12 * n + 4) * n + 4);
+  EXPECT_NEAR(ps[F::density_rate][mid], -1.5 * alpha, 1e-9);
+  EXPECT_NEAR(ps[F::strain_rate][mid].xx, alpha, 1e-12);
+  EXPECT_NEAR(ps[F::strain_rate][mid].yy, 0.5 * alpha, 1e-12);
+  EXPECT_NEAR(norm(ps[F::acceleration][mid]), 0.0, 1e-9);
 }

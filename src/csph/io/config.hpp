@@ -21,6 +21,7 @@ struct RunSpec {
   std::string kernel = "wendland_c2";  // "wendland_c2" | "cubic_spline"
   std::string riemann = "dukowicz";    // "dukowicz" | "acoustic"
   std::string reconstruction = "muscl";  // "muscl" | "none" (first order)
+  bool kernel_correction = true;         // kernel-gradient correction of the pair terms (E37)
   double h_factor = 1.2;     // h = h_factor * (m/rho)^(1/3)
   double neighbor_skin = 0.1;  // Verlet skin, fraction of h
   double dt_initial = 0;     // 0: from the CFL vote

@@ -63,6 +63,7 @@ inline constexpr FieldSpec table[] = {
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, false, "de/dt from the pair loop"},
+  {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, false, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
   {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, false, "corrected SPH gradient of p (reconstruction)"},
   {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, false, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
   {"spin",                "1/us",   vec3, scratch, always,    false, false, false, "axial vector of skew(grad v) (Jaumann rate)"},
@@ -131,6 +132,7 @@ inline constexpr auto reaction_progress = field<double>("reaction_progress");
 inline constexpr auto acceleration = field<Vec3>("acceleration");
 inline constexpr auto density_rate = field<double>("density_rate");
 inline constexpr auto energy_rate = field<double>("energy_rate");
+inline constexpr auto kernel_correction = field<SymTensor3>("kernel_correction");
 inline constexpr auto pressure_gradient = field<Vec3>("pressure_gradient");
 inline constexpr auto strain_rate = field<SymTensor3>("strain_rate");
 inline constexpr auto spin = field<Vec3>("spin");

@@ -81,6 +81,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   auto gp = ps[F::pressure_gradient];
   auto sr = ps[F::strain_rate];
   auto sp = ps[F::spin];
+  auto kc = ps[F::kernel_correction];
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double s[kStride] = {};
@@ -99,6 +100,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
       for (int b2 = 0; b2 < 3; ++b2)
         for (int c = 0; c < 3; ++c) L[a][b2] += s[9 + 3 * a + c] * Mi[c][b2];
     gp[i] = g;
+    kc[i] = {inv[0], inv[1], inv[2], inv[3], inv[4], inv[5]};
     sr[i] = {L[0][0], L[1][1], L[2][2], 0.5 * (L[0][1] + L[1][0]), 0.5 * (L[1][2] + L[2][1]),
              0.5 * (L[2][0] + L[0][2])};
     sp[i] = {0.5 * (L[2][1] - L[1][2]), 0.5 * (L[0][2] - L[2][0]), 0.5 * (L[1][0] - L[0][1])};

@@ -13,7 +13,7 @@ inline double minmod(double a, double b) {
   return std::abs(a) < std::abs(b) ? a : b;
 }
 
-template <class Kernel, bool Reconstruct, class Solver>
+template <class Kernel, bool Reconstruct, bool Correct, class Solver>
 PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws, Solver solve) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
@@ -27,6 +27,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
   const auto pf = ps[F::pressure_floor];
   const auto gp = ps[F::pressure_gradient];
   const auto sr = ps[F::strain_rate];
+  const auto kc = ps[F::kernel_correction];
 
   const int nt = omp_get_max_threads();
   ws.buf.resize(static_cast<std::size_t>(nt));
@@ -76,21 +77,33 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
         const double f = 2.0 * gw / (rhoi * rho[j]);
         const double fp = pstar * f;
         const double vsig = std::max(c[i], c[j]) + std::max(s[i], s[j]) * std::max(0.0, ul - ur);
-        // particle i
+        // Pair gradient direction: e, or with kernel-gradient correction the symmetric
+        // G = (M_i^-1 + M_j^-1) e / 2 (E37), which keeps the pair terms antisymmetric.
+        Vec3 G = e;
+        Vec3 vstar_i{}, vstar_j{};  // v_i - v*, v* - v_j with v* = u* e + mean tangential part
+        if constexpr (Correct) {
+          G = 0.5 * (kc[i].dot(e) + kc[j].dot(e));
+          const Vec3 vt = 0.5 * ((vi - ul * e) + (v[j] - ur * e));
+          const Vec3 vs = st.u * e + vt;
+          vstar_i = vi - vs;
+          vstar_j = vs - v[j];
+        }
+        const double wi = Correct ? dot(vstar_i, G) : ul - st.u;
+        const double wj = Correct ? dot(vstar_j, G) : st.u - ur;
         const double mj = m[j];
-        bi[0] -= mj * fp * e.x;
-        bi[1] -= mj * fp * e.y;
-        bi[2] -= mj * fp * e.z;
-        bi[3] += mj * (ul - st.u) * f * rhoi * rhoi;
-        bi[4] += mj * fp * (ul - st.u);
+        bi[0] -= mj * fp * G.x;
+        bi[1] -= mj * fp * G.y;
+        bi[2] -= mj * fp * G.z;
+        bi[3] += mj * wi * f * rhoi * rhoi;
+        bi[4] += mj * fp * wi;
         bi[5] = std::max(bi[5], vsig);
         if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
           double* bj = &b[6 * j];
-          bj[0] += mi * fp * e.x;
-          bj[1] += mi * fp * e.y;
-          bj[2] += mi * fp * e.z;
-          bj[3] += mi * (st.u - ur) * f * rho[j] * rho[j];
-          bj[4] += mi * fp * (st.u - ur);
+          bj[0] += mi * fp * G.x;
+          bj[1] += mi * fp * G.y;
+          bj[2] += mi * fp * G.z;
+          bj[3] += mi * wj * f * rho[j] * rho[j];
+          bj[4] += mi * fp * wj;
           bj[5] = std::max(bj[5], vsig);
         }
       }
@@ -120,14 +133,14 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
   return {npairs};
 }
 
-template <class Kernel, bool Reconstruct>
+template <class Kernel, bool Reconstruct, bool Correct>
 PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                       PairWorkspace& ws) {
   if (opt.solver == contact::SolverKind::acoustic)
-    return pair_rates<Kernel, Reconstruct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+    return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
       return contact::acoustic(l, r);
     });
-  return pair_rates<Kernel, Reconstruct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+  return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
     return contact::dukowicz(l, r);
   });
 }
@@ -135,8 +148,10 @@ PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptio
 template <class Kernel>
 PairStats with_kernel(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                       PairWorkspace& ws) {
-  if (opt.reconstruct) return with_solver<Kernel, true>(ps, nl, opt, ws);
-  return with_solver<Kernel, false>(ps, nl, opt, ws);
+  if (opt.reconstruct && opt.correct) return with_solver<Kernel, true, true>(ps, nl, opt, ws);
+  if (opt.reconstruct) return with_solver<Kernel, true, false>(ps, nl, opt, ws);
+  if (opt.correct) return with_solver<Kernel, false, true>(ps, nl, opt, ws);
+  return with_solver<Kernel, false, false>(ps, nl, opt, ws);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ struct PairOptions {
   kernels::KernelKind kernel = kernels::KernelKind::wendland_c2;
   contact::SolverKind solver = contact::SolverKind::dukowicz;
   bool reconstruct = false;  // needs pressure_gradient and strain_rate (physics/gradients.hpp)
+  bool correct = false;      // kernel-gradient correction, needs kernel_correction (gradients.hpp)
 };
 
 struct PairStats {

@@ -19,6 +19,7 @@ Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
   pair_opt_.solver = cfg_.run.riemann == "acoustic" ? contact::SolverKind::acoustic
                                                      : contact::SolverKind::dukowicz;
   pair_opt_.reconstruct = cfg_.run.reconstruction == "muscl";
+  pair_opt_.correct = cfg_.run.kernel_correction;
   int_opt_ = {cfg_.run.cfl, cfg_.run.h_factor, cfg_.run.dt_max, cfg_.run.dt_growth,
               cfg_.run.density_change};
   ph_nb_ = timer_.phase("neighbours");
@@ -99,13 +100,13 @@ void Simulation::evaluate_rates() {
     PhaseTimer::Scope s(timer_, ph_halo_);
     halo_.apply(ps_);
   }
-  if (pair_opt_.reconstruct) {
+  if (pair_opt_.reconstruct || pair_opt_.correct) {
     {
       PhaseTimer::Scope s(timer_, ph_grad_);
       compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_);
     }
     PhaseTimer::Scope s(timer_, ph_halo_);
-    halo_.apply(ps_, {F::pressure_gradient.index, F::strain_rate.index});
+    halo_.apply(ps_, {F::pressure_gradient.index, F::strain_rate.index, F::kernel_correction.index});
   }
   PhaseTimer::Scope s(timer_, ph_pair_);
   pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_).interacting_pairs;
