@@ -2,8 +2,11 @@
 // Exit status: 0 done; 1 bad input (nothing run); 2 runtime failure; 3 interrupted.
 #include <fmt/format.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -21,9 +24,12 @@ namespace {
 
 int status_code(RunStatus s) {
   switch (s) {
-    case RunStatus::completed: return 0;
-    case RunStatus::failed: return 2;
-    case RunStatus::interrupted: return 3;
+    case RunStatus::completed:
+      return 0;
+    case RunStatus::failed:
+      return 2;
+    case RunStatus::interrupted:
+      return 3;
   }
   return 2;
 }
@@ -40,19 +46,57 @@ void print_materials() {
   for (const auto& s : material_library()) {
     std::string ps;
     for (const auto& [k, v] : s.params) ps += fmt::format(" {}={}", k, v);
-    fmt::print("  {:<16} {} ({}):{}\n      source: {}\n", s.name, s.description, s.eos, ps, s.source);
+    fmt::print("  {:<16} {} ({}):{}\n      source: {}\n", s.name, s.description, s.eos, ps,
+               s.source);
   }
 }
 
+// Particle count of the deck's bodies, in floating point: a tiny spacing must not overflow.
+double particle_estimate(const SimulationConfig& cfg) {
+  double n = 0;
+  for (const auto& b : cfg.bodies) n += shape_volume(b.shape) / (b.spacing * b.spacing * b.spacing);
+  return n;
+}
+
 void check_memory(const SimulationConfig& cfg) {
-  const std::size_t n = estimate_particle_count(cfg.bodies);
-  const std::size_t need = n * 700;  // fields + neighbour list + per-thread buffers, measured ~500
-  const std::size_t have = available_memory_bytes();
-  if (have > 0 && need > have)
+  const double n = particle_estimate(cfg);
+  const double need = n * 700.0;  // fields + neighbour list + per-thread buffers, measured ~500
+  const double have = static_cast<double>(available_memory_bytes());
+  if (!(n < 1e15) || (have > 0 && need > have))
     throw InputError(fmt::format(
-        "{}: the bodies make about {} particles, needing about {:.1f} GiB; this machine has {:.1f} "
-        "GiB available. Increase the spacing.",
+        "{}: the bodies make about {:.3g} particles, needing about {:.3g} GiB; this machine has "
+        "{:.1f} GiB available. Increase the spacing.",
         cfg.deck_path, n, need / 1073741824.0, have / 1073741824.0));
+}
+
+// The run directory must be creatable and writable before anything runs, so that bad input
+// exits with status 1 and creates nothing: DIR itself if it exists, else its nearest existing
+// ancestor, must be a writable directory.
+void check_output_dir(const std::string& out) {
+  if (out.empty()) throw InputError("the output directory (-o) is empty");
+  std::error_code ec;
+  const fs::path dir = fs::absolute(out, ec);
+  if (ec) throw InputError(fmt::format("output directory '{}': {}", out, ec.message()));
+  fs::path q = dir;
+  while (!fs::exists(q, ec) && q.has_parent_path() && q.parent_path() != q) q = q.parent_path();
+  if (!fs::is_directory(q, ec))
+    throw InputError(fmt::format("output directory '{}' cannot be created: '{}' is not a directory",
+                                 out, q.string()));
+  if (access(q.c_str(), W_OK | X_OK) != 0)
+    throw InputError(fmt::format("output directory '{}' cannot be {}: '{}': {}", out,
+                                 q == dir ? "written" : "created", q.string(),
+                                 std::strerror(errno)));
+}
+
+// Default run directory of a restart: the one whose checkpoints/ folder holds the file.
+std::string restart_dir(const std::string& ckpt) {
+  const fs::path parent = fs::absolute(ckpt).parent_path();
+  if (parent.filename() != "checkpoints")
+    throw InputError(fmt::format(
+        "checkpoint '{}' is not in a run directory's checkpoints/ folder; give the run directory "
+        "with -o",
+        ckpt));
+  return parent.parent_path().string();
 }
 
 }  // namespace
@@ -68,7 +112,7 @@ int main(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "run a deck");
   run->add_option("deck", deck, "deck file (TOML)")->required();
-  run->add_option("-o,--output", out, "run directory (default: runs/<deck name>)");
+  auto* run_out = run->add_option("-o,--output", out, "run directory (default: runs/<deck name>)");
   run->add_option("--set", sets, "override a deck key: key.path=value")->take_all();
   run->add_option("--threads", threads, "OpenMP threads (default: all)");
 
@@ -77,8 +121,10 @@ int main(int argc, char** argv) {
   check->add_option("--set", sets, "override a deck key: key.path=value")->take_all();
 
   auto* restart = app.add_subcommand("restart", "continue a run from a checkpoint");
-  restart->add_option("checkpoint", ckpt, "checkpoint file (DIR/checkpoints/ckpt_NNNNNN.h5)")->required();
-  restart->add_option("-o,--output", out, "run directory (default: the checkpoint's)");
+  restart->add_option("checkpoint", ckpt, "checkpoint file (DIR/checkpoints/ckpt_NNNNNN.h5)")
+      ->required();
+  auto* restart_out =
+      restart->add_option("-o,--output", out, "run directory (default: the checkpoint's)");
   restart->add_option("--set", sets, "override a deck key: key.path=value")->take_all();
   restart->add_option("--threads", threads, "OpenMP threads (default: all)");
 
@@ -95,11 +141,14 @@ int main(int argc, char** argv) {
       print_materials();
       return 0;
     }
+    if ((run_out->count() > 0 || restart_out->count() > 0) && out.empty())
+      throw InputError("the output directory (-o) is empty");
+    if (threads < 0) throw InputError(fmt::format("--threads {}: must be >= 0", threads));
     if (threads > 0) omp_set_num_threads(threads);
     if (app.got_subcommand("check")) {
       const SimulationConfig cfg = load_deck(deck, sets);
       fmt::print("{}", cfg.resolved_toml);
-      fmt::print(stderr, "{}: ok, about {} particles\n", deck, estimate_particle_count(cfg.bodies));
+      fmt::print(stderr, "{}: ok, about {:.0f} particles\n", deck, particle_estimate(cfg));
       return 0;
     }
     if (app.got_subcommand("run")) {
@@ -107,16 +156,19 @@ int main(int argc, char** argv) {
       if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
       check_memory(cfg);
       if (out.empty()) out = (fs::path("runs") / fs::path(deck).stem()).string();
+      check_output_dir(out);
       Simulation sim(std::move(cfg));
       sim.initialize();
       return status_code(sim.run(out));
     }
     if (app.got_subcommand("restart")) {
-      if (!fs::exists(ckpt)) throw InputError(fmt::format("checkpoint '{}' does not exist", ckpt));
+      if (!fs::is_regular_file(ckpt))
+        throw InputError(fmt::format("checkpoint '{}' does not exist or is not a file", ckpt));
       const std::string deck_text = read_deck_from_file(ckpt);
       SimulationConfig cfg = parse_deck(deck_text, ckpt + ":deck", sets);
       if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
-      if (out.empty()) out = fs::path(ckpt).parent_path().parent_path().string();
+      if (out.empty()) out = restart_dir(ckpt);
+      check_output_dir(out);
       Simulation sim(std::move(cfg));
       sim.initialize_from_checkpoint(ckpt);
       return status_code(sim.run(out));

@@ -58,12 +58,13 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
                                    ec ? " (" + ec.message() + ")" : std::string()));
   }
   fs::remove(probe, ec);
+  // The existing series first: a broken one is bad input, found before any file is touched.
+  xdmf_ = std::make_unique<XdmfSeries>((fs::path(dir) / "snapshots.xdmf").string());
+  if (restarting) xdmf_->load_existing(t_);
   log_.open(fs::path(dir) / "log.txt", restarting ? std::ios::app : std::ios::trunc);
   { std::ofstream(fs::path(dir) / "used_deck.toml") << cfg_.resolved_toml; }
-  xdmf_ = std::make_unique<XdmfSeries>((fs::path(dir) / "snapshots.xdmf").string());
   const fs::path pcsv = fs::path(dir) / "probes.csv";
   if (restarting) {
-    xdmf_->load_existing(t_);
     // Keep the header and the rows up to the checkpoint time; later ones are recomputed. Rows
     // carry the time rounded to 9 digits, so compare with t rounded the same way.
     const double t_row = std::strtod(fmt::format("{:.9g}", t_).c_str(), nullptr);

@@ -1,0 +1,60 @@
+"""A non-physical state (NaN or negative density) stops the run with exit status 2, a diagnostic
+naming the particle id, material, position and state, the last checkpoint kept and summary.json
+status "failed" (design.md section 4).
+
+decks/runaway.toml (see its header) writes a checkpoint after step 1 and goes to negative density
+in step 2. Restarting that checkpoint fails the same way, and names it as the last checkpoint.
+"""
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import csph_it as it  # noqa: E402
+
+it.need_h5py()
+import h5py  # noqa: E402
+
+ctx = it.Context()
+deck = ctx.deck("runaway.toml")
+DIAG = re.compile(r"non-physical state at t = \S+ us, step (\d+): particle id (\d+) "
+                  r"\(material 'gas'\) at \[[^\]]+\] mm: density (\S+) g/cm\^3, specific energy "
+                  r"\S+ MJ/kg, pressure \S+ GPa, velocity \[[^\]]+\] km/s")
+
+
+def check_failed(run_dir, r, label, ckpt):
+    ctx.expect_rc(r, 2, f"{label}: runtime failure")
+    m = DIAG.search(r.stderr)
+    if not ctx.check(m is not None, f"{label}: stderr names particle id, material, position, state",
+                     r.stderr[-2000:]):
+        return None
+    rho = float(m.group(3))
+    ctx.check(not (rho > 0), f"{label}: the reported density is NaN or negative ({rho})")
+    ctx.check(ckpt in r.stderr, f"{label}: stderr names the last checkpoint", r.stderr[-2000:])
+    s = it.summary(run_dir)
+    ctx.check(s["status"] == "failed", f"{label}: summary status failed")
+    ctx.check(m.group(0) in s.get("message", "") and ckpt in s.get("message", ""),
+              f"{label}: summary message holds the diagnostic and the checkpoint")
+    with open(os.path.join(run_dir, "log.txt")) as f:
+        ctx.check(m.group(0) in f.read(), f"{label}: log.txt holds the diagnostic")
+    ctx.check(os.path.isfile(ckpt), f"{label}: the last checkpoint is kept")
+    return m.group(0)
+
+
+A = ctx.path("A")
+ck = os.path.join(A, "checkpoints", "ckpt_000001.h5")
+r = ctx.run(["run", deck, "-o", A, "--threads", "2"])
+diag_a = check_failed(A, r, "run", ck)
+ctx.check(it.summary(A)["steps"] == 2, "run: failed in step 2, after the step-1 checkpoint")
+if os.path.isfile(ck):
+    with h5py.File(ck, "r") as f:
+        rho = f["particles"]["density"][()]
+        ctx.check(f.attrs["csph_file"] == "checkpoint" and (rho > 0).all(),
+                  "the kept checkpoint is a healthy state")
+    B = ctx.path("B")
+    r = ctx.run(["restart", ck, "-o", B, "--threads", "2"])
+    diag_b = check_failed(B, r, "restart", ck)
+    ctx.check(diag_a is not None and diag_a == diag_b,
+              "restart fails with the same diagnostic (deterministic)")
+
+sys.exit(it.finish(ctx))
