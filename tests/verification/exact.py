@@ -121,3 +121,36 @@ def noh_planar(gamma=5.0 / 3.0, u0=1.0, rho0=1.0):
     us = 0.5 * (gamma - 1) * u0
     p2 = 0.5 * (gamma + 1) * rho0 * u0 * u0
     return rho2, p2, us
+
+
+def sedov_profile(gamma, n=4000, lam_min=1e-3):
+    """Self-similar Sedov-Taylor profile behind the shock, from lambda = 1 down to lam_min.
+
+    Same ODE as sedov_alpha (physics-notes section 12), integrated with RK4 in ln(lambda).
+    Returns arrays lam = r/R, Om = rho/rho0, U = u/Rdot, Pi = p/(rho0 Rdot^2), ordered from the
+    shock (lam = 1) inwards. With R(t) = xi0 (E t^2/rho0)^(1/5), Rdot = 2 R/(5 t).
+    """
+    g = gamma
+
+    def F(s, y):
+        lam = math.exp(s)
+        U, Om, Pi = y
+        w = U - lam
+        dU = (1.5 * U - 3 * Pi / (Om * w) + 2 * g * Pi * U / (lam * Om * w)) / (w - g * Pi / (Om * w))
+        dOm = -Om * (dU + 2 * U / lam) / w
+        dPi = Pi * (3 - g * (dU + 2 * U / lam)) / w
+        return lam * np.array([dU, dOm, dPi])
+
+    y = np.array([2 / (g + 1), (g + 1) / (g - 1), 2 / (g + 1)])
+    s, h = 0.0, math.log(lam_min) / n
+    out = [(1.0, *y)]
+    for _ in range(n):
+        k1 = F(s, y)
+        k2 = F(s + h / 2, y + h / 2 * k1)
+        k3 = F(s + h / 2, y + h / 2 * k2)
+        k4 = F(s + h, y + h * k3)
+        y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        s += h
+        out.append((math.exp(s), *y))
+    a = np.array(out)
+    return a[:, 0], a[:, 2], a[:, 1], a[:, 3]

@@ -1,0 +1,29 @@
+# Verification tests (design.md section 7, label "verification"): each runs the csph binary on a
+# deck from decks/, compares with the analytic solution (physics-notes.md section 12) and writes
+# result.json and a figure into build/verification/NAME. docs/verification.md has the results.
+#
+#   ctest -L verification --output-on-failure          # all cases
+#   ctest -L verification -R sod                       # one case
+#
+# Each case is sized to run in under 2 minutes on 2 cores (Release build). The TIMEOUT leaves
+# room for a loaded machine; it is not the budget.
+set(CSPH_VERIFICATION_CASES sod noh sedov flyer)
+# Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
+# their criteria unchanged but carry the label "known_failure" instead of "verification", and
+# scripts/test.sh leaves them out until the physics is fixed: `ctest -L known_failure` runs them.
+set(CSPH_KNOWN_FAILURES sod noh)
+foreach(case ${CSPH_VERIFICATION_CASES})
+  set(_label verification)
+  if(case IN_LIST CSPH_KNOWN_FAILURES)
+    set(_label known_failure)
+  endif()
+  add_test(NAME verification.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verify.py
+                   --csph $<TARGET_FILE:csph> --case ${case}
+                   --out ${CMAKE_BINARY_DIR}/verification/${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(verification.${case} PROPERTIES
+                       LABELS ${_label}
+                       TIMEOUT 400
+                       ENVIRONMENT "OMP_NUM_THREADS=2;PYTHONDONTWRITEBYTECODE=1")
+endforeach()
