@@ -187,13 +187,7 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   I("threads");  // required; open_run_dir compares it with this run's thread count
   for (const auto& m : materials_)
     for (int f : m->required_fields()) ps_.enable(f);
-  std::vector<ProbeDef> defs;
-  for (const auto& p : cfg_.probes) {
-    ProbeDef d{p.name, p.position, {}, p.every};
-    for (const auto& f : p.fields) d.fields.push_back(find_field(f));
-    defs.push_back(std::move(d));
-  }
-  probes_.init(std::move(defs), ps_);
+  init_probes();
   if (auto it = ck.state.strings.find("probes"); it != ck.state.strings.end())
     probes_.load_state(it->second);
   vote_.dt = dt_;

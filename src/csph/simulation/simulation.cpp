@@ -55,6 +55,11 @@ void Simulation::initialize() {
   dt_ = cfg_.run.dt_initial > 0 ? std::min(cfg_.run.dt_initial, vote_.dt) : vote_.dt;
   dt_vote_prev_ = dt_;
   initial_ = compute_totals(ps_);
+  init_probes();
+}
+
+// Tracer probes from the deck: each follows the particle nearest its position now.
+void Simulation::init_probes() {
   std::vector<ProbeDef> defs;
   for (const auto& p : cfg_.probes) {
     ProbeDef d{p.name, p.position, {}, p.every};

@@ -54,6 +54,7 @@ class Simulation {
 
  private:
   void build_materials();
+  void init_probes();
   void rebuild();               // wrap, sort, ghosts, neighbour list
   bool needs_rebuild() const;
   void update_materials();      // EOS (and later strength) per material range
