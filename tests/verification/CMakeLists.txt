@@ -8,6 +8,12 @@
 # Each case is sized to run in under 2 minutes on 2 cores (Release build). The TIMEOUT leaves
 # room for a loaded machine; it is not the budget.
 set(CSPH_VERIFICATION_CASES sod noh sedov flyer)
+# Solids (issue 3): tests/verification/cases_solids.py
+list(APPEND CSPH_VERIFICATION_CASES)
+
+# Explosive (issue 4): tests/verification/cases_explosive.py
+list(APPEND CSPH_VERIFICATION_CASES)
+
 # Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
 # their criteria unchanged but carry the label "known_failure" instead of "verification", and
 # scripts/test.sh leaves them out until the physics is fixed: `ctest -L known_failure` runs them.

@@ -531,6 +531,16 @@ def case_flyer(rep, csph, out, threads):
 
 
 CASES = {"sod": case_sod, "noh": case_noh, "sedov": case_sedov, "flyer": case_flyer}
+# Cases of later capabilities live in their own modules beside this file (cases_*.py); each
+# module has a CASES dict of its own, with functions of the same signature, and may use the
+# helpers above through `import verify`.
+sys.modules.setdefault("verify", sys.modules[__name__])
+for _mod in ("cases_solids", "cases_explosive"):
+    try:
+        CASES.update(__import__(_mod).CASES)
+    except ModuleNotFoundError as _ex:
+        if _ex.name != _mod:
+            raise
 
 
 def main(argv=None):
