@@ -1,9 +1,9 @@
 #include "csph/neighbors/neighbor_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <numeric>
-
-#include <omp.h>
 
 namespace csph {
 
@@ -28,12 +28,19 @@ inline bool is_pair(const Vec3& a, const Vec3& b, double ra, double rb) {
 }  // namespace
 
 std::uint64_t cell_key(const Vec3& x, const Vec3& lo, double cell) {
-  return pack(cell_coord(x.x, lo.x, cell), cell_coord(x.y, lo.y, cell), cell_coord(x.z, lo.z, cell));
+  return pack(cell_coord(x.x, lo.x, cell), cell_coord(x.y, lo.y, cell),
+              cell_coord(x.z, lo.z, cell));
 }
 
 void build_neighbor_list(std::span<const Vec3> x, std::span<const double> radius,
                          std::size_t n_owned, NeighborList& out) {
   const std::size_t n = x.size();
+  // Entries per particle of the previous build sizes the per-thread buffers (5 % margin), so
+  // they do not reallocate in the middle of a build; 44 for the first build.
+  const double per_particle =
+      out.n_owned > 0 && !out.index.empty()
+          ? 1.05 * static_cast<double>(out.index.size()) / static_cast<double>(out.n_owned)
+          : 44.0;
   out.n_owned = n_owned;
   out.offsets.assign(n_owned + 1, 0);
   out.index.clear();
@@ -59,9 +66,12 @@ void build_neighbor_list(std::span<const Vec3> x, std::span<const double> radius
   }
   const std::int64_t ncell = nx * ny * nz;
   auto cidx = [&](const Vec3& q) {
-    const std::int64_t ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((q.x - lo.x) / a), 0, nx - 1);
-    const std::int64_t iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((q.y - lo.y) / a), 0, ny - 1);
-    const std::int64_t iz = std::clamp<std::int64_t>(static_cast<std::int64_t>((q.z - lo.z) / a), 0, nz - 1);
+    const std::int64_t ix =
+        std::clamp<std::int64_t>(static_cast<std::int64_t>((q.x - lo.x) / a), 0, nx - 1);
+    const std::int64_t iy =
+        std::clamp<std::int64_t>(static_cast<std::int64_t>((q.y - lo.y) / a), 0, ny - 1);
+    const std::int64_t iz =
+        std::clamp<std::int64_t>(static_cast<std::int64_t>((q.z - lo.z) / a), 0, nz - 1);
     return (ix * ny + iy) * nz + iz;
   };
   // Counting sort by cell.
@@ -73,7 +83,8 @@ void build_neighbor_list(std::span<const Vec3> x, std::span<const double> radius
   }
   for (std::int64_t c = 0; c < ncell; ++c) cstart[c + 1] += cstart[c];
   std::vector<std::int32_t> order(n), fill(cstart.begin(), cstart.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) order[static_cast<std::size_t>(fill[pc[k]]++)] = static_cast<std::int32_t>(k);
+  for (std::size_t k = 0; k < n; ++k)
+    order[static_cast<std::size_t>(fill[pc[k]]++)] = static_cast<std::int32_t>(k);
   std::vector<Vec3> xs(n);
   std::vector<double> rs(n);
 #pragma omp parallel for schedule(static)
@@ -92,7 +103,9 @@ void build_neighbor_list(std::span<const Vec3> x, std::span<const double> radius
     }
     auto& buf = tbuf[static_cast<std::size_t>(omp_get_thread_num())];
     auto& cnt = tcount[static_cast<std::size_t>(omp_get_thread_num())];
-    buf.reserve(40 * n_owned / tbuf.size() + 16);
+    buf.reserve(static_cast<std::size_t>(per_particle * static_cast<double>(n_owned) /
+                                         static_cast<double>(tbuf.size())) +
+                16);
     auto cell_lo = [&](double q, double l, std::int64_t m) {
       return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q - l) / a)), 0, m - 1);
     };
@@ -127,6 +140,10 @@ void build_neighbor_list(std::span<const Vec3> x, std::span<const double> radius
       out.offsets[i + 1] = out.offsets[i] + m;
       ++i;
     }
+  if (tbuf.size() == 1) {  // one thread: the buffer is the list
+    out.index.swap(tbuf[0]);
+    return;
+  }
   out.index.resize(static_cast<std::size_t>(out.offsets[n_owned]));
   std::size_t w = 0;
   for (const auto& buf : tbuf) {
@@ -143,7 +160,8 @@ void brute_force_neighbor_list(std::span<const Vec3> x, std::span<const double> 
   for (std::size_t i = 0; i < n_owned; ++i) {
     for (std::size_t j = 0; j < x.size(); ++j) {
       if (j == i || (j < n_owned && j < i)) continue;
-      if (is_pair(x[i], x[j], radius[i], radius[j])) out.index.push_back(static_cast<std::int32_t>(j));
+      if (is_pair(x[i], x[j], radius[i], radius[j]))
+        out.index.push_back(static_cast<std::int32_t>(j));
     }
     out.offsets[i + 1] = static_cast<std::int64_t>(out.index.size());
   }

@@ -1,15 +1,22 @@
 #include "csph/particles/store.hpp"
 
+#include <algorithm>
+
 namespace csph {
 
 namespace {
 ParticleStore::Column make_column(FieldType t) {
   switch (t) {
-    case FieldType::f64: return std::vector<double>{};
-    case FieldType::vec3: return std::vector<Vec3>{};
-    case FieldType::sym6: return std::vector<SymTensor3>{};
-    case FieldType::i64: return std::vector<std::int64_t>{};
-    case FieldType::i32: return std::vector<std::int32_t>{};
+    case FieldType::f64:
+      return std::vector<double>{};
+    case FieldType::vec3:
+      return std::vector<Vec3>{};
+    case FieldType::sym6:
+      return std::vector<SymTensor3>{};
+    case FieldType::i64:
+      return std::vector<std::int64_t>{};
+    case FieldType::i32:
+      return std::vector<std::int32_t>{};
   }
   return std::vector<double>{};
 }
@@ -104,11 +111,17 @@ void ParticleStore::permute_owned(std::span<const std::int32_t> perm) {
   CSPH_REQUIRE(perm.size() == n_owned_, "permutation size must equal the owned count");
   for (int k = 0; k < kFieldCount; ++k) {
     if (!enabled_[k]) continue;
+    // Gather through a scratch copy of the owned part and write back in place: the column keeps
+    // its allocation (owned + ghosts), so a rebuild neither reallocates nor page-faults it.
     std::visit(
         [&](auto& v) {
-          std::remove_reference_t<decltype(v)> out(n_owned_);
-          for (std::size_t i = 0; i < n_owned_; ++i) out[i] = v[perm[i]];
-          v.swap(out);
+          using T = typename std::remove_reference_t<decltype(v)>::value_type;
+          const std::size_t bytes = n_owned_ * sizeof(T);
+          if (scratch_.size() < bytes) scratch_.resize(bytes);
+          T* tmp = reinterpret_cast<T*>(scratch_.data());
+          std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n_owned_), tmp);
+          for (std::size_t i = 0; i < n_owned_; ++i) v[i] = tmp[perm[i]];
+          v.resize(n_owned_);
         },
         cols_[k]);
   }

@@ -3,6 +3,7 @@
 // ghosts (mirror images, periodic images, MPI halo) after them: [0, n_owned) then
 // [n_owned, size()). Generic operations (resize, permute, erase, ghost copy, byte packing) loop
 // over the table, so a new field needs no code here.
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <variant>
@@ -40,7 +41,9 @@ class ParticleStore {
   void enable(int field);
   bool enabled(int field) const { return enabled_[field]; }
   template <class T>
-  bool enabled(FieldRef<T> f) const { return enabled_[f.index]; }
+  bool enabled(FieldRef<T> f) const {
+    return enabled_[f.index];
+  }
 
   std::size_t size() const { return n_total_; }
   std::size_t n_owned() const { return n_owned_; }
@@ -86,6 +89,7 @@ class ParticleStore {
   std::vector<Column> cols_;
   std::vector<bool> enabled_;
   std::size_t n_owned_ = 0, n_total_ = 0;
+  std::vector<std::byte> scratch_;  // reused by permute_owned (operator new alignment suffices)
 };
 
 }  // namespace csph
