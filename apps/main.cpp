@@ -158,7 +158,12 @@ int main(int argc, char** argv) {
       if (out.empty()) out = (fs::path("runs") / fs::path(deck).stem()).string();
       check_output_dir(out);
       Simulation sim(std::move(cfg));
-      sim.initialize();
+      try {
+        sim.initialize();
+      } catch (const RuntimeFailure& e) {
+        sim.record_failure_at_start(out, e.what());
+        throw;
+      }
       return status_code(sim.run(out));
     }
     if (app.got_subcommand("restart")) {

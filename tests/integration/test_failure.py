@@ -57,4 +57,24 @@ if os.path.isfile(ck):
     ctx.check(diag_a is not None and diag_a == diag_b,
               "restart fails with the same diagnostic (deterministic)")
 
+# A state that is non-physical before the first step (an energy source so large that e = inf)
+# still gets a run directory: log, summary "failed" with the diagnostic, and the initial snapshot.
+with open(deck) as f:
+    text = f.read()
+bad = ctx.path("start.toml")
+with open(bad, "w") as f:
+    f.write(text + "\n[[energy_sources]]\nposition = [0.06, 0.06, 0.06]\nradius = 0.03\n"
+            "energy = 1e308\n")
+C = ctx.path("C")
+r = ctx.run(["run", bad, "-o", C, "--threads", "2"])
+ctx.expect_rc(r, 2, "failure at start: runtime failure")
+ctx.check("step 0" in r.stderr and "specific energy inf" in r.stderr,
+          "failure at start: stderr names the state at step 0", r.stderr[-2000:])
+if ctx.check(os.path.isfile(os.path.join(C, "summary.json")), "failure at start: summary.json written"):
+    s = it.summary(C)
+    ctx.check(s["status"] == "failed" and "non-physical state" in s.get("message", ""),
+              "failure at start: summary status failed with the diagnostic")
+ctx.check(os.path.isfile(os.path.join(C, "snapshots", "snap_000000.h5")),
+          "failure at start: the initial state is kept as a snapshot")
+
 sys.exit(it.finish(ctx))

@@ -202,6 +202,18 @@ RunStatus Simulation::run(const std::string& out_dir) {
   return status;
 }
 
+void Simulation::record_failure_at_start(const std::string& out_dir, const std::string& message) {
+  if (initial_.mass == 0) initial_ = compute_totals(ps_);
+  open_run_dir(out_dir, false);
+  try {
+    write_snapshot_now();
+  } catch (const std::exception& e) {
+    log(fmt::format("initial snapshot not written: {}", e.what()));
+  }
+  log("runtime failure at start: " + message);
+  write_summary(RunStatus::failed, message);
+}
+
 void Simulation::write_summary(RunStatus st, const std::string& message) const {
   using nlohmann::json;
   const Totals now = compute_totals(ps_);

@@ -32,6 +32,10 @@ class Simulation {
   // Runs to t_end writing into out_dir; returns the status (never throws for runtime failures:
   // they are reported in log/summary and give RunStatus::failed).
   RunStatus run(const std::string& out_dir);
+  // A runtime failure before the first step (a non-physical initial state): writes the run
+  // directory with log.txt, used_deck.toml and a summary.json of status "failed", and an
+  // initial snapshot so the offending state can be looked at.
+  void record_failure_at_start(const std::string& out_dir, const std::string& message);
 
   void step();  // one time step of length dt() (set_dt() shortens it to land on an output time)
   double dt() const { return dt_; }
