@@ -10,6 +10,7 @@
 #include "csph/materials/eos.hpp"
 #include "csph/materials/library.hpp"
 #include "csph/particles/fields.hpp"
+#include "csph/setup/estimate.hpp"
 
 namespace csph::deck {
 namespace {
@@ -211,6 +212,16 @@ void read_boundaries(const Table& root, SimulationConfig& c) {
         b.fail_at("axis", fmt::format("a periodic pair along {} is already given (boundaries.{})",
                                       axis, periodic_at[s.axis]));
       periodic_at[s.axis] = static_cast<int>(i);
+      // A body reaching outside the periodic box would be wrapped onto its own image.
+      const double tol = 1e-9 * (s.hi - s.lo);
+      for (std::size_t j = 0; j < c.bodies.size(); ++j) {
+        const auto [a, z] = shape_extent(c.bodies[j].shape, s.axis);
+        if (a < s.lo - tol || z > s.hi + tol)
+          b.fail_at(a < s.lo - tol ? "lo" : "hi",
+                    fmt::format("bodies.{} (material '{}') spans [{}, {}] along {}, outside the "
+                                "periodic box [{}, {}]",
+                                j, c.bodies[j].material, a, z, axis, s.lo, s.hi));
+      }
     }
     c.boundaries.push_back(s);
   }

@@ -1,5 +1,7 @@
 #include "csph/setup/estimate.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -16,6 +18,21 @@ double shape_volume(const ShapeSpec& s) {
     case ShapeSpec::Kind::cylinder: return pi * s.radius * s.radius * s.length;
   }
   return 0;
+}
+
+std::pair<double, double> shape_extent(const ShapeSpec& s, int axis) {
+  switch (s.kind) {
+    case ShapeSpec::Kind::box: return {s.lo[axis], s.hi[axis]};
+    case ShapeSpec::Kind::sphere: return {s.center[axis] - s.radius, s.center[axis] + s.radius};
+    case ShapeSpec::Kind::spherical_shell:
+      return {s.center[axis] - s.outer, s.center[axis] + s.outer};
+    case ShapeSpec::Kind::cylinder: {
+      const double a = std::abs(s.axis[axis]);
+      const double half = 0.5 * s.length * a + s.radius * std::sqrt(std::max(0.0, 1.0 - a * a));
+      return {s.center[axis] - half, s.center[axis] + half};
+    }
+  }
+  return {0.0, 0.0};
 }
 
 std::size_t estimate_particle_count(std::span<const BodySpec> bodies) {

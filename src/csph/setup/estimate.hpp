@@ -3,12 +3,15 @@
 // machine has is a deck error).
 #include <cstddef>
 #include <span>
+#include <utility>
 
 #include "csph/setup/body.hpp"
 
 namespace csph {
 
 double shape_volume(const ShapeSpec& s);
+// The shape's extent [lo, hi] along coordinate axis 0, 1 or 2 (mm).
+std::pair<double, double> shape_extent(const ShapeSpec& s, int axis);
 std::size_t estimate_particle_count(std::span<const BodySpec> bodies);
 std::size_t available_memory_bytes();  // MemAvailable from /proc/meminfo, 0 if unknown
 

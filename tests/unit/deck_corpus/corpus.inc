@@ -82,8 +82,8 @@ offset = 0.5
 [[boundaries]]
 kind = "periodic"
 axis = "z"
-lo = -1
-hi = 4
+lo = -4
+hi = 7
 
 [[energy_sources]]
 position = [5, 5, 5]
