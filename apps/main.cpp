@@ -13,6 +13,7 @@
 #include "csph/io/deck.hpp"
 #include "csph/materials/eos.hpp"
 #include "csph/materials/library.hpp"
+#include "csph/materials/strength.hpp"
 #include "csph/setup/estimate.hpp"
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
@@ -42,12 +43,25 @@ void print_materials() {
       fmt::print("      {:<14} {:<8} {}{}\n", p.name, p.unit, p.description,
                  p.default_value ? fmt::format(" (default {})", *p.default_value) : " (required)");
   }
+  fmt::print("\nStrength models (materials.NAME.strength):\n");
+  for (const auto& e : strength_registry()) {
+    fmt::print("  {:<16} {}  [{}]\n", e.name, e.description, e.reference);
+    for (const auto& p : e.params)
+      fmt::print("      {:<14} {:<8} {}{}\n", p.name, p.unit, p.description,
+                 p.default_value ? fmt::format(" (default {})", *p.default_value) : " (required)");
+  }
   fmt::print("\nLibrary sets (materials.NAME.library):\n");
   for (const auto& s : material_library()) {
     std::string ps;
     for (const auto& [k, v] : s.params) ps += fmt::format(" {}={}", k, v);
     fmt::print("  {:<16} {} ({}):{}\n      source: {}\n", s.name, s.description, s.eos, ps,
                s.source);
+  }
+  fmt::print("\nLibrary strength sets (used when the deck sets strength = MODEL):\n");
+  for (const auto& s : strength_library()) {
+    std::string ps;
+    for (const auto& [k, v] : s.params) ps += fmt::format(" {}={}", k, v);
+    fmt::print("  {:<16} {}:{}\n      source: {}\n", s.set, s.model, ps, s.source);
   }
 }
 

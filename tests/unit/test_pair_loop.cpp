@@ -43,7 +43,9 @@ void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel,
   NeighborList nl;
   build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
   PairWorkspace ws;
-  PairOptions opt{kernel, solver};
+  PairOptions opt;
+  opt.kernel = kernel;
+  opt.solver = solver;
   opt.correct = correct;
   opt.reconstruct = reconstruct;
   const PairStats st = compute_pair_rates(ps, nl, opt, ws);

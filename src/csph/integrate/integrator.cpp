@@ -35,6 +35,16 @@ void kick_drift_predict(ParticleStore& ps, double dt, const IntegratorOptions& o
     rho[i] = pade_density(rh[i], drho[i], hdt);
     e[i] = eh[i] + hdt * de[i];
   }
+  if (ps.enabled(F::deviatoric_stress)) {  // S like e (E52); the yield return is the model's
+    auto S = ps[F::deviatoric_stress];
+    auto Sh = ps[F::stress_half];
+    const auto dS = ps[F::deviatoric_stress_rate];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+      Sh[i] = S[i] + hdt * dS[i];
+      S[i] = Sh[i] + hdt * dS[i];
+    }
+  }
   update_smoothing_length(ps, opt.h_factor);
 }
 
@@ -54,6 +64,13 @@ void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt) {
     v[i] = vh[i] + hdt * a[i];
     rho[i] = pade_density(rh[i], drho[i], hdt);
     e[i] = eh[i] + hdt * de[i];
+  }
+  if (ps.enabled(F::deviatoric_stress)) {
+    auto S = ps[F::deviatoric_stress];
+    const auto Sh = ps[F::stress_half];
+    const auto dS = ps[F::deviatoric_stress_rate];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < ps.n_owned(); ++i) S[i] = Sh[i] + hdt * dS[i];
   }
   update_smoothing_length(ps, opt.h_factor);
 }

@@ -78,6 +78,7 @@ std::string emit_resolved(const SimulationConfig& c) {
     o += fmt::format("\n[materials.{}]\n", m.def.name);
     if (!m.def.library.empty()) kv(o, "library", toml_quote(m.def.library));
     kv(o, "eos", toml_quote(m.def.eos));
+    if (!m.def.strength.empty()) kv(o, "strength", toml_quote(m.def.strength));
     for (const auto& [k, v] : m.def.params.values()) kv(o, k, num(v));
   }
 

@@ -9,6 +9,7 @@
 #include "csph/io/deck_internal.hpp"
 #include "csph/materials/eos.hpp"
 #include "csph/materials/library.hpp"
+#include "csph/materials/strength.hpp"
 #include "csph/particles/fields.hpp"
 
 namespace csph::deck {
@@ -66,10 +67,20 @@ MaterialSpec read_material(const std::string& file, const std::string& name,
     pre.fail_at("eos", fmt::format("eos '{}' does not match library set '{}' (eos '{}')", *eos,
                                    *lib, set->eos));
   const std::string model = eos ? *eos : set->eos;
-  const auto specs = material_param_specs(model);
-  std::vector<std::string> allowed = {"library", "eos"};
+  const auto strength = pre.maybe_string("strength");
+  if (strength && !find_strength(*strength)) {
+    std::vector<std::string> names;
+    for (const auto& e : strength_registry()) names.push_back(e.name);
+    pre.fail_at("strength", fmt::format("unknown strength model '{}'{}", *strength,
+                                        did_you_mean(*strength, names)));
+  }
+  const auto specs = material_param_specs(model, strength.value_or(""));
+  std::vector<std::string> allowed = {"library", "eos", "strength"};
   for (const auto& s : specs) allowed.push_back(s.name);
-  const Table t(file, *tp, path, allowed, fmt::format("not a parameter of eos '{}'", model));
+  const Table t(file, *tp, path, allowed,
+                strength ? fmt::format("not a parameter of eos '{}' or strength '{}'", model,
+                                       *strength)
+                         : fmt::format("not a parameter of eos '{}' (no strength model)", model));
 
   std::vector<std::pair<std::string, double>> overrides;
   for (const auto& s : specs) {
@@ -86,7 +97,8 @@ MaterialSpec read_material(const std::string& file, const std::string& name,
                 ? fmt::format("{}:{} [materials.{}]", file, line, name)
                 : fmt::format("{} [materials.{}]", file, name);
   try {
-    m.def = resolve_material(name, lib.value_or(""), eos.value_or(""), overrides, m.where);
+    m.def = resolve_material(name, lib.value_or(""), eos.value_or(""), overrides, m.where,
+                             strength.value_or(""));
   } catch (const InputError& e) {
     std::string msg = e.what();
     if (msg.starts_with(m.where + ": ")) msg = msg.substr(m.where.size() + 2);

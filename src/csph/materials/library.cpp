@@ -1,5 +1,5 @@
 // REFERENCES: shell-paper Table III (Pb, PMMA); physics-notes.md section 10 (compendium sets,
-// with their trust labels).
+// with their trust labels; Steinberg G0, Y0 for the strength sets).
 #include "csph/materials/library.hpp"
 
 namespace csph {
@@ -40,6 +40,27 @@ const std::vector<LibrarySet>& material_library() {
 const LibrarySet* find_library_set(const std::string& name) {
   for (const auto& s : material_library())
     if (s.name == name) return &s;
+  return nullptr;
+}
+
+// Elastic-perfectly-plastic values: Steinberg's G0 and Y0 (zero pressure, zero plastic strain;
+// physics-notes section 10). Y0 is the initial yield; Steinberg's Y saturates at Ymax with work
+// hardening, which von_mises does not model.
+const std::vector<LibraryStrength>& strength_library() {
+  static const std::vector<LibraryStrength> lib = {
+      {"al_6061", "von_mises", {{"shear_modulus", 27.6}, {"yield_stress", 0.29}},
+       "Steinberg G0, Y0 via Uintah SCG_Aluminum6061-T6.xml [checked]"},
+      {"cu_ofhc", "von_mises", {{"shear_modulus", 47.7}, {"yield_stress", 0.12}},
+       "Steinberg UCRL-MA-106439 G0, Y0 via Uintah SCG_CopperOFHC.xml [checked]"},
+      {"lif", "von_mises", {{"shear_modulus", 49.0}, {"yield_stress", 0.36}},
+       "Steinberg G0, Y0 via Uintah SCG_LithiumFluoride.xml [checked]"},
+  };
+  return lib;
+}
+
+const LibraryStrength* find_library_strength(const std::string& set, const std::string& model) {
+  for (const auto& s : strength_library())
+    if (s.set == set && s.model == model) return &s;
   return nullptr;
 }
 

@@ -8,6 +8,7 @@
 
 #include "csph/materials/eos.hpp"
 #include "csph/materials/params.hpp"
+#include "csph/materials/strength.hpp"
 
 namespace csph {
 
@@ -15,6 +16,7 @@ struct MaterialDef {
   std::string name;         // deck name, e.g. "lead"
   std::string library;      // library set it started from ("" if none)
   std::string eos;          // EOS registry name
+  std::string strength;     // strength registry name ("" = fluid, no strength)
   ParamSet params;          // resolved (defaults filled, ranges checked)
   std::string source;       // where the numbers come from
 };
@@ -28,21 +30,39 @@ class Material {
   double rho0() const { return eos_->reference_density(); }
   // On-demand fields this material needs (field-table indices).
   std::vector<int> required_fields() const;
-  // Point-wise state update for owned particles [b, e) (p, c, s, T).
-  void update(ParticleStore& ps, std::size_t b, std::size_t e) const { eos_->update(ps, b, e); }
+  // Strength model, or null for a fluid.
+  const StrengthModel* strength() const { return strength_.get(); }
+  double shear_modulus() const { return strength_ ? strength_->shear_modulus() : 0.0; }
+  // Point-wise state update for owned particles [b, e) (p, c, s, T; with strength the yield
+  // return of the predicted S, c_L and sigma_eq).
+  void update(ParticleStore& ps, std::size_t b, std::size_t e) const {
+    eos_->update(ps, b, e);
+    if (strength_) strength_->update_state(ps, b, e);
+  }
+  // Deviatoric stress rate (after the gradients); no-op for a fluid.
+  void update_rates(ParticleStore& ps, std::size_t b, std::size_t e) const {
+    if (strength_) strength_->update_rates(ps, b, e);
+  }
+  // End-of-step return with history (after the integrator's correct); no-op for a fluid.
+  void correct_state(ParticleStore& ps, std::size_t b, std::size_t e, double dt) const {
+    if (strength_) strength_->correct_state(ps, b, e, dt);
+  }
 
  private:
   MaterialDef def_;
   std::unique_ptr<EosModel> eos_;
+  std::unique_ptr<StrengthModel> strength_;
 };
 
 // Builds a MaterialDef from a library name and/or explicit model names and parameter overrides;
 // throws InputError naming `context` (e.g. "deck.toml:12 [materials.lead]") on bad input.
+// `strength` is a strength registry name or "" (fluid).
 MaterialDef resolve_material(const std::string& name, const std::string& library,
                              const std::string& eos, const std::vector<std::pair<std::string, double>>& overrides,
-                             const std::string& context);
+                             const std::string& context, const std::string& strength = "");
 
 // All parameter specs a material with these models accepts (for "did you mean" and docs).
-std::vector<ParamSpec> material_param_specs(const std::string& eos);
+std::vector<ParamSpec> material_param_specs(const std::string& eos,
+                                            const std::string& strength = "");
 
 }  // namespace csph

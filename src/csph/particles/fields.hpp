@@ -63,6 +63,7 @@ inline constexpr FieldSpec table[] = {
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, false, "de/dt from the pair loop"},
+  {"deviatoric_stress_rate", "GPa/us", sym6, rate,  on_demand, false, false, false, "Jaumann rate dS/dt of the deviatoric stress (strength models)"},
   {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, false, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
   {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, false, "corrected SPH gradient of p (reconstruction)"},
   {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, false, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
@@ -73,6 +74,7 @@ inline constexpr FieldSpec table[] = {
   {"position_build",      "mm",     vec3, scratch, always,    false, false, false, "position at the last neighbour-list build"},
   {"smoothing_length_build", "mm",  f64,  scratch, always,    false, false, false, "h at the last neighbour-list build"},
   {"energy_half",         "MJ/kg",  f64,  scratch, always,    false, false, false, "e at the half step (integrator)"},
+  {"stress_half",         "GPa",    sym6, scratch, on_demand, false, false, false, "S at the half step (integrator, strength models)"},
 };
 // clang-format on
 }  // namespace field_table_detail
@@ -132,6 +134,7 @@ inline constexpr auto reaction_progress = field<double>("reaction_progress");
 inline constexpr auto acceleration = field<Vec3>("acceleration");
 inline constexpr auto density_rate = field<double>("density_rate");
 inline constexpr auto energy_rate = field<double>("energy_rate");
+inline constexpr auto deviatoric_stress_rate = field<SymTensor3>("deviatoric_stress_rate");
 inline constexpr auto kernel_correction = field<SymTensor3>("kernel_correction");
 inline constexpr auto pressure_gradient = field<Vec3>("pressure_gradient");
 inline constexpr auto strain_rate = field<SymTensor3>("strain_rate");
@@ -142,6 +145,7 @@ inline constexpr auto density_half = field<double>("density_half");
 inline constexpr auto position_build = field<Vec3>("position_build");
 inline constexpr auto smoothing_length_build = field<double>("smoothing_length_build");
 inline constexpr auto energy_half = field<double>("energy_half");
+inline constexpr auto stress_half = field<SymTensor3>("stress_half");
 }  // namespace F
 
 int components(FieldType t);       // doubles or integers per particle: 1, 3 or 6

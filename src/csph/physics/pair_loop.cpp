@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "csph/contact/solid.hpp"
+
 namespace csph {
 
 namespace {
@@ -13,8 +15,59 @@ inline double minmod(double a, double b) {
   return std::abs(a) < std::abs(b) ? a : b;
 }
 
-template <class Kernel, bool Reconstruct, bool Correct, class Solver>
-PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws, Solver solve) {
+// One pair with strength on at least one side (E54-E57): normal part from the Riemann solution
+// (u*, P*) of the caller, tangential part from the acoustic shear problem (option B). The pair
+// traction T = sigma*.G (G = e, or the corrected direction) enters a, drho/dt and de/dt of both
+// sides antisymmetrically, so momentum and energy are conserved pair by pair.
+template <bool Correct>
+inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, double f, double vsig,
+                       std::size_t j, std::size_t n, const Vec3& vi,
+                       const Vec3& vj, double rhoi, double rhoj, double mi, double mj,
+                       const SymTensor3& Si, const SymTensor3& Sj, const SymTensor3& Di,
+                       const SymTensor3& Dj, const Vec3& wi, const Vec3& wj, double Gi,
+                       double Gj, const SymTensor3& Ki, const SymTensor3& Kj, double* bi,
+                       std::vector<double>& b) {
+  using contact::tangential;
+  // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). Spin
+  // is not copied to ghosts (an axial vector flips under a mirror), so a ghost partner uses w_i.
+  const Vec3 w = j < n ? 0.5 * (wi + wj) : wi;
+  const Vec3 De = 0.5 * (Di.dot(e) + Dj.dot(e));
+  const Vec3 wxe{w.y * e.z - w.z * e.y, w.z * e.x - w.x * e.z, w.x * e.y - w.y * e.x};
+  const Vec3 dv_lin = tangential(r * (De + wxe), e);
+  const contact::ShearStar ss = contact::shear_star(
+      std::sqrt(Gi * rhoi), std::sqrt(Gj * rhoj), tangential(vi, e), tangential(vj, e),
+      tangential(Si.dot(e), e), tangential(Sj.dot(e), e), dv_lin);
+  const Vec3 vstar = ustar * e + ss.v;
+  Vec3 G = e, T = ss.t - pstar * e;  // sigma*.e = -P* e + t*_tau
+  if constexpr (Correct) {
+    // sigma* = -P* I + t*_tau (x) e + e (x) t*_tau + P_tau S_mean P_tau, applied to G (E57).
+    G = 0.5 * (Ki.dot(e) + Kj.dot(e));
+    const SymTensor3 Sm = 0.5 * (Si + Sj);
+    const Vec3 Gt = tangential(G, e);
+    T = (-pstar) * G + dot(e, G) * ss.t + dot(ss.t, G) * e + tangential(Sm.dot(Gt), e);
+  }
+  const double wdi = dot(vi - vstar, G), wdj = dot(vstar - vj, G);
+  const double ei = dot(vstar - vi, T), ej = dot(vj - vstar, T);
+  bi[0] += mj * f * T.x;
+  bi[1] += mj * f * T.y;
+  bi[2] += mj * f * T.z;
+  bi[3] += mj * wdi * f * rhoi * rhoi;
+  bi[4] += mj * f * ei;
+  bi[5] = std::max(bi[5], vsig);
+  if (j < n) {
+    double* bj = &b[6 * j];
+    bj[0] -= mi * f * T.x;
+    bj[1] -= mi * f * T.y;
+    bj[2] -= mi * f * T.z;
+    bj[3] += mi * wdj * f * rhoj * rhoj;
+    bj[4] += mi * f * ej;
+    bj[5] = std::max(bj[5], vsig);
+  }
+}
+
+template <class Kernel, bool Reconstruct, bool Correct, bool Solid, class Solver>
+PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
+                     PairWorkspace& ws, Solver solve) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
   const auto v = ps[F::velocity];
@@ -28,6 +81,12 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
   const auto gp = ps[F::pressure_gradient];
   const auto sr = ps[F::strain_rate];
   const auto kc = ps[F::kernel_correction];
+  // Solids (E54-E57): per-material shear modulus, deviatoric stress and spin.
+  const auto mat = ps[F::material];
+  const double* gmat = opt.shear_modulus.data();
+  std::span<const SymTensor3> S;
+  std::span<const Vec3> sp;
+  if constexpr (Solid) S = ps[F::deviatoric_stress], sp = ps[F::spin];
 
   const int nt = omp_get_max_threads();
   ws.buf.resize(static_cast<std::size_t>(nt));
@@ -57,6 +116,12 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
         const double gw = -Kernel::grad(r, hij);
         const double ul = dot(vi, e), ur = dot(v[j], e);
         double pl = p[i], pr = p[j], ulr = ul, urr = ur;
+        [[maybe_unused]] bool solid = false;
+        if constexpr (Solid) {
+          // Normal traction into the same solver: p^R_k = p_k - e.S_k.e (E54).
+          solid = gmat[mat[i]] > 0 || gmat[mat[j]] > 0;
+          if (solid) pl -= dot(e, S[i].dot(e)), pr -= dot(e, S[j].dot(e));
+        }
         if constexpr (Reconstruct) {
           // Limited linear states at the contact point (E35); first order in strong compression
           // (E36), where the Riemann solver's dissipation is wanted.
@@ -77,6 +142,14 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
         const double f = 2.0 * gw / (rhoi * rho[j]);
         const double fp = pstar * f;
         const double vsig = std::max(c[i], c[j]) + std::max(s[i], s[j]) * std::max(0.0, ul - ur);
+        if constexpr (Solid) {
+          if (solid) {
+            solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi,
+                                m[j], S[i], S[j], sr[i], sr[j], sp[i], sp[j],
+                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], bi, b);
+            continue;
+          }
+        }
         // Pair gradient direction: e, or with kernel-gradient correction the symmetric
         // G = (M_i^-1 + M_j^-1) e / 2 (E37), which keeps the pair terms antisymmetric.
         Vec3 G = e;
@@ -133,25 +206,36 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
   return {npairs};
 }
 
-template <class Kernel, bool Reconstruct, bool Correct>
+template <class Kernel, bool Reconstruct, bool Correct, bool Solid>
 PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                       PairWorkspace& ws) {
   if (opt.solver == contact::SolverKind::acoustic)
-    return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+    return pair_rates<Kernel, Reconstruct, Correct, Solid>(ps, nl, opt, ws, [](const contact::Side& l, const contact::Side& r) {
       return contact::acoustic(l, r);
     });
-  return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
+  return pair_rates<Kernel, Reconstruct, Correct, Solid>(ps, nl, opt, ws, [](const contact::Side& l, const contact::Side& r) {
     return contact::dukowicz(l, r);
   });
+}
+
+// Solids take their own instantiation: a run without strength runs the fluid loop unchanged.
+template <class Kernel, bool Reconstruct, bool Correct>
+PairStats with_solid(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
+                     PairWorkspace& ws) {
+  const bool any = ps.enabled(F::deviatoric_stress) &&
+                   std::any_of(opt.shear_modulus.begin(), opt.shear_modulus.end(),
+                               [](double g) { return g > 0; });
+  if (any) return with_solver<Kernel, Reconstruct, Correct, true>(ps, nl, opt, ws);
+  return with_solver<Kernel, Reconstruct, Correct, false>(ps, nl, opt, ws);
 }
 
 template <class Kernel>
 PairStats with_kernel(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                       PairWorkspace& ws) {
-  if (opt.reconstruct && opt.correct) return with_solver<Kernel, true, true>(ps, nl, opt, ws);
-  if (opt.reconstruct) return with_solver<Kernel, true, false>(ps, nl, opt, ws);
-  if (opt.correct) return with_solver<Kernel, false, true>(ps, nl, opt, ws);
-  return with_solver<Kernel, false, false>(ps, nl, opt, ws);
+  if (opt.reconstruct && opt.correct) return with_solid<Kernel, true, true>(ps, nl, opt, ws);
+  if (opt.reconstruct) return with_solid<Kernel, true, false>(ps, nl, opt, ws);
+  if (opt.correct) return with_solid<Kernel, false, true>(ps, nl, opt, ws);
+  return with_solid<Kernel, false, false>(ps, nl, opt, ws);
 }
 
 }  // namespace

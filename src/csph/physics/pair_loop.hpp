@@ -8,6 +8,7 @@
 //   de_i/dt   += 2 m_j P*/(rho_i rho_j) (u_L - u*) gW                     (E32)
 // and the mirrored terms for j, so momentum and energy are conserved pair by pair.
 #include <cstdint>
+#include <vector>
 
 #include "csph/contact/riemann.hpp"
 #include "csph/kernels/kernels.hpp"
@@ -21,6 +22,9 @@ struct PairOptions {
   contact::SolverKind solver = contact::SolverKind::dukowicz;
   bool reconstruct = false;  // needs pressure_gradient and strain_rate (physics/gradients.hpp)
   bool correct = false;      // kernel-gradient correction, needs kernel_correction (gradients.hpp)
+  // Shear modulus per material id (GPa; 0 = no strength). A pair with G > 0 on a side takes the
+  // solid branch (E54-E57): needs deviatoric_stress, strain_rate and spin (gradients.hpp).
+  std::vector<double> shear_modulus;
 };
 
 struct PairStats {

@@ -33,9 +33,13 @@ Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
 
 void Simulation::build_materials() {
   materials_.clear();
+  pair_opt_.shear_modulus.clear();
+  has_strength_ = false;
   for (const auto& m : cfg_.materials) {
     materials_.push_back(std::make_unique<Material>(m.def));
     for (int f : materials_.back()->required_fields()) ps_.enable(f);
+    pair_opt_.shear_modulus.push_back(materials_.back()->shear_modulus());
+    has_strength_ = has_strength_ || materials_.back()->strength() != nullptr;
   }
 }
 
@@ -86,6 +90,12 @@ void Simulation::step() {
     PhaseTimer::Scope s(timer_, ph_int_);
     correct(ps_, dt_, int_opt_);
   }
+  if (has_strength_) {  // end-of-step yield return with history (E53)
+    PhaseTimer::Scope s(timer_, ph_mat_);
+    for (std::size_t m = 0; m < materials_.size(); ++m)
+      if (ranges_[m].second > ranges_[m].first)
+        materials_[m]->correct_state(ps_, ranges_[m].first, ranges_[m].second, dt_);
+  }
   t_ += dt_;
   ++step_;
   check_state();
@@ -105,10 +115,16 @@ void Simulation::evaluate_rates() {
     PhaseTimer::Scope s(timer_, ph_halo_);
     halo_.apply(ps_);
   }
-  if (pair_opt_.reconstruct || pair_opt_.correct) {
+  if (pair_opt_.reconstruct || pair_opt_.correct || has_strength_) {
     {
       PhaseTimer::Scope s(timer_, ph_grad_);
       compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_);
+    }
+    if (has_strength_) {  // dS/dt at the predicted state (E50)
+      PhaseTimer::Scope s(timer_, ph_mat_);
+      for (std::size_t m = 0; m < materials_.size(); ++m)
+        if (ranges_[m].second > ranges_[m].first)
+          materials_[m]->update_rates(ps_, ranges_[m].first, ranges_[m].second);
     }
     PhaseTimer::Scope s(timer_, ph_halo_);
     halo_.apply(ps_, {F::pressure_gradient.index, F::strain_rate.index, F::kernel_correction.index});

@@ -1,0 +1,93 @@
+// REFERENCES: physics-notes.md section 3 (Jaumann rate, radial return), section 10 (Steinberg
+// G0, Y0 of the library sets); docs/strength.md ("Strength models in a run"); E50-E53.
+// The strength registry (design.md section 2: one explicit table per model family, no macros).
+// A second model (e.g. "johnson_holmquist") is one more entry: a StrengthModel subclass, its
+// ParamSpecs and a make function.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "csph/materials/strength.hpp"
+#include "csph/materials/strength/von_mises.hpp"
+
+namespace csph {
+
+namespace {
+
+// Elastic-perfectly-plastic von Mises solid (constant G and Y).
+class VonMisesModel final : public StrengthModel {
+ public:
+  explicit VonMisesModel(strength::VonMisesParams p) : p_(p) {}
+  double shear_modulus() const override { return p_.G; }
+
+  void update_state(ParticleStore& ps, std::size_t b, std::size_t e) const override {
+    auto S = ps[F::deviatoric_stress];
+    auto seq = ps[F::equivalent_stress];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = b; i < e; ++i) {
+      strength::radial_return(S[i], p_.Y, p_.G);  // predicted state: no history (E53)
+      seq[i] = strength::equivalent_stress(S[i]);
+    }
+    strength::longitudinal_sound_speed(ps, b, e, p_.G);  // E51
+  }
+
+  void correct_state(ParticleStore& ps, std::size_t b, std::size_t e, double) const override {
+    auto S = ps[F::deviatoric_stress];
+    auto seq = ps[F::equivalent_stress];
+    auto ep = ps[F::plastic_strain];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = b; i < e; ++i) {
+      const strength::ReturnResult r = strength::radial_return(S[i], p_.Y, p_.G);  // E53
+      ep[i] += r.dep;
+      seq[i] = strength::equivalent_stress(S[i]);
+    }
+  }
+
+ private:
+  strength::VonMisesParams p_;
+};
+
+std::unique_ptr<StrengthModel> make_von_mises(const ParamSet& p) {
+  return std::make_unique<VonMisesModel>(
+      strength::VonMisesParams{p.get("shear_modulus"), p.get("yield_stress")});
+}
+
+// Poisson ratio from the EOS bulk modulus K = rho0 c0^2 (Mie-Grueneisen) and G:
+// nu = (3K - 2G)/(2(3K + G)). K > 0, G > 0 give nu in (-1, 1/2); nu < 0 (G > 1.5 K) is rejected
+// as unphysical for the metals and ceramics this code is for.
+std::string check_von_mises(const ParamSet& p) {
+  const double G = p.get("shear_modulus");
+  if (p.has("rho0") && p.has("c0")) {
+    const double K = p.get("rho0") * p.get("c0") * p.get("c0");
+    const double nu = (3 * K - 2 * G) / (2 * (3 * K + G));
+    if (!(nu >= 0 && nu < 0.5))
+      return fmt::format(
+          "parameter 'shear_modulus' = {} GPa gives Poisson ratio {:.4g} with the EOS bulk "
+          "modulus rho0 c0^2 = {:.4g} GPa (need 0 <= nu < 0.5, i.e. shear_modulus <= 1.5 K)",
+          G, nu, K);
+  }
+  return {};
+}
+
+}  // namespace
+
+const std::vector<StrengthEntry>& strength_registry() {
+  static const std::vector<StrengthEntry> table = {
+      {"von_mises",
+       "elastic-perfectly-plastic: Jaumann rate, radial return to sigma_eq = Y",
+       "physics-notes sec. 3; docs/strength.md S1-S5, E50-E53",
+       {{"shear_modulus", "GPa", "shear modulus G", std::nullopt, 0.0, 1e4, true},
+        {"yield_stress", "GPa", "yield stress Y (0: no strength)", std::nullopt, 0.0, 1e3, false}},
+       &make_von_mises,
+       &check_von_mises},
+  };
+  return table;
+}
+
+const StrengthEntry* find_strength(const std::string& name) {
+  for (const auto& e : strength_registry())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+}  // namespace csph
