@@ -9,7 +9,7 @@
 # room for a loaded machine; it is not the budget.
 set(CSPH_VERIFICATION_CASES sod noh sedov flyer)
 # Solids (issue 3): tests/verification/cases_solids.py
-list(APPEND CSPH_VERIFICATION_CASES)
+list(APPEND CSPH_VERIFICATION_CASES elastic_wave elastic_plastic plate_oscillation)
 
 # Explosive (issue 4): tests/verification/cases_explosive.py
 list(APPEND CSPH_VERIFICATION_CASES)
