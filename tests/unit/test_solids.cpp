@@ -119,6 +119,15 @@ TEST(StrengthDeck, UnphysicalValuesNameTheKey) {
   EXPECT_NE(unknown.find("materials.al.strength"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("did you mean 'von_mises'"), std::string::npos) << unknown;
   // A fluid library set without strength parameters: G and Y are required.
+  // A probe asking for a field that no material carries.
+  const std::string probe = error_of(
+      with(kDeck, "strength = \"von_mises\"\n", "") +
+      "\n[[probes]]\nposition = [0.5, 0.5, 0.5]\nfields = [\"plastic_strain\"]\n");
+  EXPECT_NE(probe.find("probes.0.fields"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("not carried by any material"), std::string::npos) << probe;
+  EXPECT_EQ(error_of(std::string(kDeck) +
+                     "\n[[probes]]\nposition = [0.5, 0.5, 0.5]\nfields = [\"plastic_strain\"]\n"),
+            "");
   const std::string req = error_of(with(kDeck, "al_6061", "pb_shell_paper"));
   EXPECT_NE(req.find("required parameter 'shear_modulus'"), std::string::npos) << req;
 }

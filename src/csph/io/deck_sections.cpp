@@ -267,6 +267,17 @@ void read_probes(const Table& root, SimulationConfig& c) {
       if (k < 0 || !kFieldTable[k].output)
         b.fail_at("fields",
                   fmt::format("'{}' is not an output field{}", f, did_you_mean(f, outputs)));
+      if (kFieldTable[k].presence == Presence::on_demand) {  // carried by some material?
+        bool carried = false;
+        for (const auto& m : c.materials) {
+          const auto req = Material(m.def).required_fields();
+          carried = carried || std::find(req.begin(), req.end(), k) != req.end();
+        }
+        if (!carried)
+          b.fail_at("fields", fmt::format("'{}' is not carried by any material of this deck (it "
+                                          "needs a model that provides it, e.g. a strength model)",
+                                          f));
+      }
       if (std::find(s.fields.begin(), s.fields.begin() + static_cast<std::ptrdiff_t>(j), f) !=
           s.fields.begin() + static_cast<std::ptrdiff_t>(j))
         b.fail_at("fields", fmt::format("field '{}' is listed twice", f));
