@@ -9,6 +9,7 @@
 #include "csph/io/deck_internal.hpp"
 #include "csph/materials/eos.hpp"
 #include "csph/materials/library.hpp"
+#include "csph/materials/strength.hpp"
 #include "csph/particles/fields.hpp"
 #include "csph/setup/estimate.hpp"
 
@@ -67,10 +68,20 @@ MaterialSpec read_material(const std::string& file, const std::string& name,
     pre.fail_at("eos", fmt::format("eos '{}' does not match library set '{}' (eos '{}')", *eos,
                                    *lib, set->eos));
   const std::string model = eos ? *eos : set->eos;
-  const auto specs = material_param_specs(model);
-  std::vector<std::string> allowed = {"library", "eos"};
+  const auto strength = pre.maybe_string("strength");
+  if (strength && !find_strength(*strength)) {
+    std::vector<std::string> names;
+    for (const auto& e : strength_registry()) names.push_back(e.name);
+    pre.fail_at("strength", fmt::format("unknown strength model '{}'{}", *strength,
+                                        did_you_mean(*strength, names)));
+  }
+  const auto specs = material_param_specs(model, strength.value_or(""));
+  std::vector<std::string> allowed = {"library", "eos", "strength"};
   for (const auto& s : specs) allowed.push_back(s.name);
-  const Table t(file, *tp, path, allowed, fmt::format("not a parameter of eos '{}'", model));
+  const Table t(file, *tp, path, allowed,
+                strength ? fmt::format("not a parameter of eos '{}' or strength '{}'", model,
+                                       *strength)
+                         : fmt::format("not a parameter of eos '{}' (no strength model)", model));
 
   std::vector<std::pair<std::string, double>> overrides;
   for (const auto& s : specs) {
@@ -87,7 +98,8 @@ MaterialSpec read_material(const std::string& file, const std::string& name,
                 ? fmt::format("{}:{} [materials.{}]", file, line, name)
                 : fmt::format("{} [materials.{}]", file, name);
   try {
-    m.def = resolve_material(name, lib.value_or(""), eos.value_or(""), overrides, m.where);
+    m.def = resolve_material(name, lib.value_or(""), eos.value_or(""), overrides, m.where,
+                             strength.value_or(""));
   } catch (const InputError& e) {
     std::string msg = e.what();
     if (msg.starts_with(m.where + ": ")) msg = msg.substr(m.where.size() + 2);
@@ -266,6 +278,17 @@ void read_probes(const Table& root, SimulationConfig& c) {
       if (k < 0 || !kFieldTable[k].output)
         b.fail_at("fields",
                   fmt::format("'{}' is not an output field{}", f, did_you_mean(f, outputs)));
+      if (kFieldTable[k].presence == Presence::on_demand) {  // carried by some material?
+        bool carried = false;
+        for (const auto& m : c.materials) {
+          const auto req = Material(m.def).required_fields();
+          carried = carried || std::find(req.begin(), req.end(), k) != req.end();
+        }
+        if (!carried)
+          b.fail_at("fields", fmt::format("'{}' is not carried by any material of this deck (it "
+                                          "needs a model that provides it, e.g. a strength model)",
+                                          f));
+      }
       if (std::find(s.fields.begin(), s.fields.begin() + static_cast<std::ptrdiff_t>(j), f) !=
           s.fields.begin() + static_cast<std::ptrdiff_t>(j))
         b.fail_at("fields", fmt::format("field '{}' is listed twice", f));
