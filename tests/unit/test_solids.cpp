@@ -10,6 +10,7 @@
 #include "csph/materials/library.hpp"
 #include "csph/materials/material.hpp"
 #include "csph/materials/strength/hypoelastic.hpp"
+#include "csph/physics/gradients.hpp"
 #include "csph/physics/pair_loop.hpp"
 
 using namespace csph;
@@ -120,9 +121,9 @@ TEST(StrengthDeck, UnphysicalValuesNameTheKey) {
   EXPECT_NE(unknown.find("did you mean 'von_mises'"), std::string::npos) << unknown;
   // A fluid library set without strength parameters: G and Y are required.
   // A probe asking for a field that no material carries.
-  const std::string probe = error_of(
-      with(kDeck, "strength = \"von_mises\"\n", "") +
-      "\n[[probes]]\nposition = [0.5, 0.5, 0.5]\nfields = [\"plastic_strain\"]\n");
+  const std::string probe =
+      error_of(with(kDeck, "strength = \"von_mises\"\n", "") +
+               "\n[[probes]]\nposition = [0.5, 0.5, 0.5]\nfields = [\"plastic_strain\"]\n");
   EXPECT_NE(probe.find("probes.0.fields"), std::string::npos) << probe;
   EXPECT_NE(probe.find("not carried by any material"), std::string::npos) << probe;
   EXPECT_EQ(error_of(std::string(kDeck) +
@@ -291,4 +292,47 @@ TEST(SolidContact, CorrectedPairTermsConserveMomentumAndEnergy) {
 }
 TEST(SolidContact, CorrectedReconstructedAcousticPairTermsConserve) {
   check_solid_conservation(true, true, contact::SolverKind::acoustic);
+}
+
+// Rigid rotation v = w x x of a stress-free solid at uniform pressure: the shear problem's jump
+// term must not brake it (E56 removes the jump a linear field explains), so interior particles
+// get no acceleration and no heating. Without E56 the term Z_i Z_j (v_j - v_i)_tau/(Z_i + Z_j)
+// would be of order sqrt(G rho) w dx per pair.
+TEST(SolidContact, RigidRotationIsNotBraked) {
+  const Material m = von_mises_material(27.6, 0.29);
+  const int n = 12;
+  const double dx = 0.1, w = 0.5;
+  ParticleStore ps = store_for(m, static_cast<std::size_t>(n * n * n));
+  std::size_t i = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c, ++i) {
+        const Vec3 x{(a - 5.5) * dx, (b - 5.5) * dx, (c - 5.5) * dx};
+        ps[F::position][i] = x;
+        ps[F::velocity][i] = {-w * x.y, w * x.x, 0.0};
+        ps[F::mass][i] = 2.7 * dx * dx * dx;
+        ps[F::density][i] = 2.7;
+        ps[F::pressure][i] = 1.0;
+        ps[F::sound_speed][i] = 6.4;
+        ps[F::hugoniot_slope][i] = 1.4;
+        ps[F::pressure_floor][i] = -1e300;
+        ps[F::smoothing_length][i] = 1.2 * dx;
+      }
+  std::vector<double> r(ps.size(), 1.2 * dx);
+  NeighborList nl;
+  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  PairWorkspace ws;
+  compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
+  const std::size_t mid = static_cast<std::size_t>((6 * n + 6) * n + 6);
+  EXPECT_NEAR(ps[F::spin][mid].z, w, 1e-9);
+  for (bool correct : {false, true}) {
+    PairOptions opt;
+    opt.correct = correct;
+    opt.reconstruct = true;
+    opt.shear_modulus = {27.6};
+    compute_pair_rates(ps, nl, opt, ws);
+    // The braking force without E56 would be ~ f m Z w dx summed over neighbours: O(10) here.
+    EXPECT_LT(norm(ps[F::acceleration][mid]), 1e-9) << "correct " << correct;
+    EXPECT_LT(std::abs(ps[F::energy_rate][mid]), 1e-9) << "correct " << correct;
+  }
 }
