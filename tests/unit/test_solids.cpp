@@ -2,6 +2,8 @@
 // return, the solid pair terms' conservation, and c_L. E50-E57 in docs/equations.md.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "csph/contact/solid.hpp"
@@ -12,6 +14,7 @@
 #include "csph/materials/strength/hypoelastic.hpp"
 #include "csph/physics/gradients.hpp"
 #include "csph/physics/pair_loop.hpp"
+#include "csph/simulation/simulation.hpp"
 
 using namespace csph;
 
@@ -335,4 +338,30 @@ TEST(SolidContact, RigidRotationIsNotBraked) {
     EXPECT_LT(norm(ps[F::acceleration][mid]), 1e-9) << "correct " << correct;
     EXPECT_LT(std::abs(ps[F::energy_rate][mid]), 1e-9) << "correct " << correct;
   }
+}
+
+// A solid run writes S, sigma_eq and eps_p into its snapshots and lists them in the XDMF series;
+// the Jaumann rate (a rate field) stays out of snapshots.
+TEST(SolidOutput, SnapshotsAndXdmfListTheStrengthFields) {
+  const std::string dir = ::testing::TempDir() + "csph_solid_output";
+  std::filesystem::remove_all(dir);
+  const SimulationConfig c = parse_deck(
+      with(kDeck, "t_end = 1.0", "t_end = 0.01") +
+          "\n[[bodies]]\nmaterial = \"al\"\nshape = { box = { lo = [1.1, 0, 0], hi = [1.6, 0.5, "
+          "0.5] } }\nspacing = 0.1\nvelocity = [-0.5, 0, 0]\n",
+      "test.toml");
+  Simulation sim(c);
+  sim.initialize();
+  ASSERT_EQ(sim.run(dir), RunStatus::completed);
+  std::ifstream f(dir + "/snapshots.xdmf");
+  const std::string x((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  for (const char* name : {"deviatoric_stress", "equivalent_stress", "plastic_strain"})
+    EXPECT_NE(x.find(std::string("Attribute Name=\"") + name + "\""), std::string::npos) << name;
+  EXPECT_EQ(x.find("deviatoric_stress_rate"), std::string::npos);
+  EXPECT_EQ(x.find("stress_half"), std::string::npos);
+  // The impact stressed the solid: S is not zero anywhere it was compressed.
+  double smax = 0;
+  for (const auto& s : sim.particles()[F::equivalent_stress]) smax = std::max(smax, s);
+  EXPECT_GT(smax, 0.0);
+  std::filesystem::remove_all(dir);
 }
