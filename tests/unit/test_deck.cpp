@@ -193,8 +193,8 @@ TEST(DeckErrors, UnknownKeyWithDidYouMean) {
   expect_error(with(kBase, "cfl = 0.3", "cfl = 0.3\nt_ned = 2"),
                {"test.toml:4:1: run.t_ned: unknown key", "did you mean 't_end'?"});
   expect_error(with(kBase, "[run]", "[rnu]"), {"test.toml:1:", "rnu", "did you mean 'run'?"});
-  expect_error(std::string(kBase) + "\n[[detonators]]\nposition = [0, 0, 0]\n",
-               {"test.toml:13:", "detonators: unknown key"});
+  expect_error(std::string(kBase) + "\n[[detonator]]\nposition = [0, 0, 0]\n",
+               {"test.toml:13:", "detonator: unknown key", "did you mean 'detonators'?"});
   expect_error(with(kBase, "spacing = 0.1", "spacing = 0.1\nlatice = \"hcp\""),
                {"test.toml:12:1: bodies.0.latice", "did you mean 'lattice'?"});
   // a material parameter: did-you-mean against the EOS's parameter specs

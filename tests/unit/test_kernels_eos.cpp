@@ -39,6 +39,9 @@ TEST(Eos, SoundSpeedIsIsentropicDerivative) {
   for (const auto& set : material_library()) {
     MaterialDef d = resolve_material("m", set.name, "", {}, "test");
     Material m(d);
+    // An explosive's c is the Riemann parameter of shell-paper Eq. 14, not the isentropic c
+    // (test_explosive_eos.cpp checks it).
+    if (m.reactive()) continue;
     const double rho0 = m.rho0();
     for (double comp : {0.9, 1.0, 1.2, 1.5}) {
       const double rho = rho0 * comp;

@@ -49,6 +49,14 @@ struct ProbeSpec {
   double every = 0;              // us between samples, 0: every step
 };
 
+// [[detonators]]: at `time` the explosive particles within `radius` of `position` (the nearest
+// one if none is that close: a point detonator) become products, lambda = 1 (docs/deck.md).
+struct DetonatorSpec {
+  Vec3 position{};    // mm, inside an explosive body
+  double radius = 0;  // mm
+  double time = 0;    // us, >= 0
+};
+
 struct MaterialSpec {
   MaterialDef def;
   // deck context for messages
@@ -65,6 +73,7 @@ struct SimulationConfig {
   std::vector<BoundarySpec> boundaries;
   std::vector<EnergySourceSpec> energy_sources;
   std::vector<ProbeSpec> probes;
+  std::vector<DetonatorSpec> detonators;
   std::string resolved_toml;  // the resolved deck, defaults filled (used_deck.toml)
 
   int material_id(const std::string& name) const;

@@ -100,7 +100,8 @@ SimulationConfig parse_deck(std::string_view text, const std::string& source_nam
   c.deck_path = source_name;
   const Table top(
       source_name, root, "",
-      {"meta", "run", "output", "materials", "bodies", "boundaries", "energy_sources", "probes"});
+      {"meta", "run", "output", "materials", "bodies", "boundaries", "energy_sources", "probes",
+       "detonators"});
   read_meta(top, c);
   read_run(top, c);
   read_output(top, c);
@@ -109,6 +110,7 @@ SimulationConfig parse_deck(std::string_view text, const std::string& source_nam
   deck::read_boundaries(top, c);
   deck::read_energy_sources(top, c);
   deck::read_probes(top, c);
+  deck::read_detonators(top, c);
   c.resolved_toml = deck::emit_resolved(c);
   return c;
 }

@@ -126,6 +126,7 @@ std::string emit_resolved(const SimulationConfig& c) {
     kv(o, "fields", "[" + f + "]");
     kv(o, "every", num(p.every), "us, 0: every step");
   }
+  emit_detonators(c, o);
   return o;
 }
 

@@ -103,6 +103,8 @@ void read_bodies(const Table& root, SimulationConfig& c);
 void read_boundaries(const Table& root, SimulationConfig& c);
 void read_energy_sources(const Table& root, SimulationConfig& c);
 void read_probes(const Table& root, SimulationConfig& c);
+void read_detonators(const Table& root, SimulationConfig& c);  // deck_explosive.cpp
+void emit_detonators(const SimulationConfig& c, std::string& out);
 
 // Fill the resolved TOML text of a validated configuration.
 std::string emit_resolved(const SimulationConfig& cfg);

@@ -1,6 +1,7 @@
 #pragma once
 // Equation-of-state model interface. The physics lives in pure point-wise functions
 // (eos/*.hpp); a model object only binds parameters and loops them over a material range.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ class EosModel {
   virtual bool has_temperature() const { return false; }
   // Update p, c, s (and T) for owned particles [b, e). Default loops eval().
   virtual void update(ParticleStore& ps, std::size_t b, std::size_t e) const;
+  // Reactive models (explosives, eos/jwl_two_phase.hpp): extra on-demand fields, the once-per-step
+  // reaction update, and the particles to remove at a rebuild (keep[i] = 0).
+  virtual std::vector<int> required_fields() const { return {}; }
+  virtual bool reactive() const { return false; }
+  virtual void advance_reaction(ParticleStore&, std::size_t, std::size_t, double) const {}
+  virtual void mark_removable(const ParticleStore&, std::size_t, std::size_t,
+                              std::vector<std::uint8_t>&) const {}
 };
 
 struct EosEntry {

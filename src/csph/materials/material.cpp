@@ -16,6 +16,7 @@ Material::Material(MaterialDef def) : def_(std::move(def)) {
 std::vector<int> Material::required_fields() const {
   std::vector<int> f;
   if (eos_->has_temperature()) f.push_back(F::temperature.index);
+  for (int k : eos_->required_fields()) f.push_back(k);
   return f;
 }
 

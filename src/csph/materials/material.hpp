@@ -30,6 +30,7 @@ class Material {
   std::vector<int> required_fields() const;
   // Point-wise state update for owned particles [b, e) (p, c, s, T).
   void update(ParticleStore& ps, std::size_t b, std::size_t e) const { eos_->update(ps, b, e); }
+  bool reactive() const { return eos_->reactive(); }  // an explosive (reaction_progress)
 
  private:
   MaterialDef def_;

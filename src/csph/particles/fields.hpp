@@ -60,6 +60,8 @@ inline constexpr FieldSpec table[] = {
   {"plastic_strain",      "1",      f64,  evolved, on_demand, false, true,  false, "equivalent plastic strain"},
   {"damage",              "1",      f64,  evolved, on_demand, true,  true,  false, "damage D in [0, 1]"},
   {"reaction_progress",   "1",      f64,  evolved, on_demand, true,  true,  false, "explosive product mass fraction lambda in [0, 1]"},
+  {"he_solid_volume",     "cm^3/g", f64,  evolved, on_demand, false, false, false, "explosive: solid specific volume v_s of the last P-T equilibrium (warm start, eta of Eq. 5)"},
+  {"he_gas_volume",       "cm^3/g", f64,  evolved, on_demand, false, false, false, "explosive: product specific volume v_g of the last P-T equilibrium (warm start)"},
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, false, "de/dt from the pair loop"},
@@ -129,6 +131,8 @@ inline constexpr auto equivalent_stress = field<double>("equivalent_stress");
 inline constexpr auto plastic_strain = field<double>("plastic_strain");
 inline constexpr auto damage = field<double>("damage");
 inline constexpr auto reaction_progress = field<double>("reaction_progress");
+inline constexpr auto he_solid_volume = field<double>("he_solid_volume");
+inline constexpr auto he_gas_volume = field<double>("he_gas_volume");
 inline constexpr auto acceleration = field<Vec3>("acceleration");
 inline constexpr auto density_rate = field<double>("density_rate");
 inline constexpr auto energy_rate = field<double>("energy_rate");

@@ -36,7 +36,9 @@ void Simulation::build_materials() {
   for (const auto& m : cfg_.materials) {
     materials_.push_back(std::make_unique<Material>(m.def));
     for (int f : materials_.back()->required_fields()) ps_.enable(f);
+    has_reactive_ = has_reactive_ || materials_.back()->reactive();
   }
+  if (has_reactive_) ph_he_ = timer_.phase("reaction");
 }
 
 void Simulation::initialize() {
@@ -44,6 +46,7 @@ void Simulation::initialize() {
   for (const auto& b : cfg_.bodies) body_mat.push_back(cfg_.material_id(b.material));
   fill_bodies(cfg_.bodies, body_mat, materials_, cfg_.run.h_factor, ps_);
   for (const auto& src : cfg_.energy_sources) deposit_energy(src, ps_);
+  fire_detonators(-1.0, 0.0);  // detonators at t = 0
   particles_initial_ = ps_.n_owned();
   t_ = 0;
   step_ = 0;
@@ -79,12 +82,17 @@ void Simulation::step() {
   // After the drift: the list must cover the positions the pair loop sees.
   if (needs_rebuild()) {
     PhaseTimer::Scope s(timer_, ph_nb_);
+    if (has_reactive_) remove_particles();  // expanded reacted gas, booked at the half step
     rebuild();
   }
   evaluate_rates();  // phases: materials, (gradients), halo, pair loop
   {
     PhaseTimer::Scope s(timer_, ph_int_);
     correct(ps_, dt_, int_opt_);
+  }
+  if (has_reactive_) {
+    PhaseTimer::Scope s(timer_, ph_he_);
+    advance_reactions(t_, dt_);  // Eq. 5 over the step, then detonators due in (t, t + dt]
   }
   t_ += dt_;
   ++step_;

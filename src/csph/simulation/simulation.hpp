@@ -61,6 +61,12 @@ class Simulation {
   void evaluate_rates();        // materials + halo + pair loop at the current state
   void check_state() const;     // throws RuntimeFailure with the particle's state
   double next_output_time() const;
+  // explosive.cpp: ignition and growth (once per step), detonators, removal of expanded gas.
+  void advance_reactions(double t_old, double dt);
+  void fire_detonators(double t_lo, double t_hi);  // those with t_lo < time <= t_hi
+  void remove_particles();                         // at a rebuild; booked in removed_
+  bool has_reactive_ = false;
+  int ph_he_ = -1;
 
   SimulationConfig cfg_;
   std::vector<std::unique_ptr<Material>> materials_;

@@ -1,0 +1,44 @@
+// The deck's [[detonators]] (explosives, docs/deck.md) and their part of the resolved deck.
+#include <fmt/format.h>
+
+#include "csph/io/deck_internal.hpp"
+#include "csph/setup/fill.hpp"
+
+namespace csph::deck {
+
+void read_detonators(const Table& root, SimulationConfig& c) {
+  const auto list = root.tables("detonators");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Table b(root.file(), *list[i], fmt::format("detonators.{}", i),
+                  {"position", "radius", "time"});
+    DetonatorSpec d;
+    d.position = b.vec3("position");
+    d.radius = b.number("radius", d.radius, kNonNegative);
+    d.time = b.number("time", d.time, kNonNegative);
+    bool in_explosive = false;
+    for (const auto& body : c.bodies) {
+      const int m = c.material_id(body.material);
+      if (m >= 0 && c.materials[static_cast<std::size_t>(m)].def.eos == "jwl_two_phase" &&
+          inside(body.shape, d.position))
+        in_explosive = true;
+    }
+    if (!in_explosive)
+      b.fail_at("position",
+                fmt::format("detonator at {} mm is not inside any explosive body (a body whose "
+                            "material has eos 'jwl_two_phase')",
+                            toml_vec3(d.position)));
+    c.detonators.push_back(d);
+  }
+}
+
+void emit_detonators(const SimulationConfig& c, std::string& o) {
+  for (const auto& d : c.detonators) {
+    o += "\n[[detonators]]\n";
+    o += fmt::format("position = {}  # mm\n", toml_vec3(d.position));
+    o += fmt::format("radius = {}  # mm, 0: the nearest explosive particle\n",
+                     toml_number(d.radius));
+    o += fmt::format("time = {}  # us\n", toml_number(d.time));
+  }
+}
+
+}  // namespace csph::deck

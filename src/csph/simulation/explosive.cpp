@@ -1,0 +1,92 @@
+// Explosives in the step: ignition and growth once per step (its own timed phase "reaction"),
+// detonators, and removal of fully reacted, expanded gas at a rebuild (docs/explosive.md,
+// docs/equations.md E73-E76).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "csph/simulation/simulation.hpp"
+
+namespace csph {
+
+void Simulation::advance_reactions(double t_old, double dt) {
+  for (std::size_t m = 0; m < materials_.size(); ++m) {
+    const auto [b, e] = ranges_[m];
+    if (e > b && materials_[m]->reactive()) materials_[m]->eos().advance_reaction(ps_, b, e, dt);
+  }
+  fire_detonators(t_old, t_old + dt);
+}
+
+// E76: lambda = 1 at the particles' current (rho, e); the EOS then gives the products' state.
+void Simulation::fire_detonators(double t_lo, double t_hi) {
+  if (cfg_.detonators.empty()) return;
+  const auto x = ps_[F::position];
+  const auto mat = ps_[F::material];
+  for (std::size_t k = 0; k < cfg_.detonators.size(); ++k) {
+    const DetonatorSpec& d = cfg_.detonators[k];
+    if (!(d.time > t_lo && d.time <= t_hi)) continue;
+    auto lam = ps_[F::reaction_progress];
+    std::size_t n = 0, nearest = ps_.n_owned();
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ps_.n_owned(); ++i) {
+      if (!materials_[static_cast<std::size_t>(mat[i])]->reactive()) continue;
+      const double r = norm(x[i] - d.position);
+      if (r <= d.radius) {
+        lam[i] = 1.0;
+        ++n;
+      }
+      if (r < best) best = r, nearest = i;
+    }
+    if (n == 0 && nearest < ps_.n_owned()) {  // point detonator: the nearest explosive particle
+      lam[nearest] = 1.0;
+      n = 1;
+    }
+    log(
+        fmt::format("detonator {} at [{:.6g}, {:.6g}, {:.6g}] mm, radius {:.6g} mm fired at t = "
+                    "{:.6g} us: {} particles set to products",
+                    k, d.position.x, d.position.y, d.position.z, d.radius, d.time, n));
+  }
+}
+
+// E75: fully reacted gas below the material's removal pressure leaves the simulation; its mass,
+// momentum and energy go to the removed ledger (summary.json conservation, log). Called in the
+// step after the first half kick and drift: the particle is booked at its half-step state
+// (v_1/2, e_1/2), the state its neighbours have exchanged with so far, so the ledger closes.
+void Simulation::remove_particles() {
+  const std::size_t n = ps_.n_owned();
+  std::vector<std::uint8_t> keep(n, 1);
+  bool any = false;
+  for (std::size_t m = 0; m < materials_.size(); ++m) {
+    const auto [b, e] = ranges_[m];
+    if (e > b && e <= n && materials_[m]->reactive())
+      materials_[m]->eos().mark_removable(ps_, b, e, keep);
+  }
+  const auto mass = ps_[F::mass];
+  const auto v = ps_[F::velocity_half];
+  const auto u = ps_[F::energy_half];
+  Totals gone;
+  std::int64_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep[i]) continue;
+    any = true;
+    ++count;
+    gone.mass += mass[i];
+    gone.momentum += mass[i] * v[i];
+    gone.kinetic += 0.5 * mass[i] * norm2(v[i]);
+    gone.internal += mass[i] * u[i];
+  }
+  if (!any) return;
+  ps_.compact_owned(keep);
+  removed_.count += count;
+  removed_.removed.mass += gone.mass;
+  removed_.removed.momentum += gone.momentum;
+  removed_.removed.kinetic += gone.kinetic;
+  removed_.removed.internal += gone.internal;
+  log(
+      fmt::format("t = {:.6g} us, step {}: removed {} reacted gas particles (mass {:.6g} mg, "
+                  "energy {:.6g} J); {} removed so far",
+                  t_, step_, count, gone.mass, gone.kinetic + gone.internal, removed_.count));
+}
+
+}  // namespace csph
