@@ -12,7 +12,7 @@ set(CSPH_VERIFICATION_CASES sod noh sedov flyer)
 list(APPEND CSPH_VERIFICATION_CASES)
 
 # Explosive (issue 4): tests/verification/cases_explosive.py
-list(APPEND CSPH_VERIFICATION_CASES)
+list(APPEND CSPH_VERIFICATION_CASES he_planar he_spherical he_shock_initiation)
 
 # Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
 # their criteria unchanged but carry the label "known_failure" instead of "verification", and

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -208,7 +209,9 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   const Totals& r = removed_.removed;
   const double m0 = initial_.mass;
   const double e0 = initial_.energy();
-  const double escale = std::max(std::abs(e0), 1e-300);
+  // A run that starts with E0 = 0 (an explosive at rest, e = 0) is measured against the kinetic
+  // energy it produced.
+  const double escale = std::max({std::abs(e0), now.kinetic + r.kinetic, 1e-300});
   json j;
   j["csph_version"] = build::version;
   j["git"] = build::git;

@@ -1,0 +1,339 @@
+"""Explosive (issue 4) verification cases: PBX-9404 two-phase JWL with ignition and growth.
+
+    /usr/bin/python3 tests/verification/verify.py --csph build/csph --case he_planar --out build/verification/he_planar
+
+he_planar           1-D planar detonation from a wall: front speed vs D_CJ, pressure behind the reaction
+                    zone vs P_CJ, profile against the ZND spike and the Taylor wave.
+he_spherical        diverging spherical detonation from a point detonator (octant): front radius vs t.
+he_shock_initiation copper flyers at several speeds into unreacted PBX-9404: run distance to detonation
+                    falls as the input pressure rises; no detonation at the lowest pressure.
+
+The reference values (CJ state, Taylor wave, unreacted Hugoniot) are computed here from shell-paper
+Table II, independently of the C++ code. docs/verification.md, section "Explosive (issue 4)", has the
+results.
+"""
+import math
+import os
+
+import numpy as np
+
+import verify
+from verify import DECKS, crossing, layer_means, plt, read_deck, run_csph, save_fig
+import snap
+
+# ---------------------------------------------------------------------------------------------
+# Table II (PBX-9404) and what follows from it
+
+RHO0 = 1.842                     # g/cm^3
+V0 = 1.0 / RHO0
+Q = 5.39                         # MJ/kg
+GAS = dict(A=852.4, B=18.02, R1=4.6, R2=1.3, w=0.38, cv=0.571e-3)
+SOLID = dict(A=6969.0, B=-172.7, R1=7.8, R2=3.9, w=0.8578, cv=1.360e-3)
+D_TABLE, P_TABLE = 8.78, 36.78   # Table II
+
+
+def jwl_F(k, x):
+    return (k["A"] * (x / k["w"] - 1 / k["R1"]) * np.exp(-k["R1"] * x)
+            + k["B"] * (x / k["w"] - 1 / k["R2"]) * np.exp(-k["R2"] * x))
+
+
+def hugoniot_p(k, e0, x):
+    """Pressure on the Hugoniot from (x = 1, E = 0, P = 0): e = P (1 - x)/2 in Eq. 6/7."""
+    return (jwl_F(k, x) - e0) / (x / k["w"] - 0.5 * (1 - x))
+
+
+def cj_state():
+    e0 = -RHO0 * Q
+    x = np.linspace(0.5, 0.95, 400001)
+    d2 = V0 * hugoniot_p(GAS, e0, x) / (1 - x)
+    i = int(np.argmin(d2))
+    xc = x[i]
+    p = hugoniot_p(GAS, e0, xc)
+    d = math.sqrt(d2[i])
+    e = 0.5 * p * (1 - xc)
+    C = RHO0 * GAS["cv"]
+    G = GAS["A"] / GAS["R1"] * math.exp(-GAS["R1"] * xc) + GAS["B"] / GAS["R2"] * math.exp(-GAS["R2"] * xc)
+    T = (e - G - e0) / C
+    return dict(x=xc, p=p, d=d, u=d * (1 - xc), T=T)
+
+
+def von_neumann(d):
+    """Point of the unreacted Hugoniot with shock speed d."""
+    e0 = float(jwl_F(SOLID, 1.0))
+    x = np.linspace(0.5, 0.999999, 400001)
+    p = hugoniot_p(SOLID, e0, x)
+    us = np.sqrt(np.maximum(V0 * p / (1 - x), 0))
+    ok = (p > 0) & (x > SOLID["w"] / (2 + SOLID["w"]))
+    i = int(np.argmin(np.abs(np.where(ok, us, 1e9) - d)))
+    return dict(p=p[i], x=x[i], u=us[i] * (1 - x[i]))
+
+
+def unreacted_hugoniot():
+    """(u_p, P) on the unreacted solid's Hugoniot (corrected Eq. 16)."""
+    e0 = float(jwl_F(SOLID, 1.0))
+    x = np.linspace(0.55, 0.9999, 20000)
+    p = hugoniot_p(SOLID, e0, x)
+    us = np.sqrt(np.maximum(V0 * p / (1 - x), 0))
+    return us * (1 - x), p
+
+
+def taylor_wave(cj):
+    """Self-similar Taylor wave behind a planar CJ detonation from a rigid wall.
+
+    Along the CJ isentrope of the products (T x^w = const) the C- invariant u - int c dx/x is constant
+    (u = u_CJ - int_{x_CJ}^{x} c dx'/x'); the C+ characteristics are the rays xi = x/t = u + c. The wave
+    ends where u = 0; behind it the products are at rest. Returns xi (decreasing from D), p, u."""
+    k = GAS
+    C = RHO0 * k["cv"]
+    x = np.linspace(cj["x"], 2.5, 40001)
+    T = cj["T"] * (cj["x"] / x) ** k["w"]
+    c2 = V0 * (k["w"] * (1 + k["w"]) * C * T + x * x * (k["R1"] * k["A"] * np.exp(-k["R1"] * x)
+                                                       + k["R2"] * k["B"] * np.exp(-k["R2"] * x)))
+    c = np.sqrt(c2)
+    p = k["w"] * C * T / x + k["A"] * np.exp(-k["R1"] * x) + k["B"] * np.exp(-k["R2"] * x)
+    f = c / x
+    u = cj["u"] - np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(x))])
+    j = int(np.argmax(u <= 0))
+    xi = u[:j + 1] + c[:j + 1]
+    return xi, p[:j + 1], np.maximum(u[:j + 1], 0)
+
+
+def material_id(rdir, name):
+    import h5py
+    with h5py.File(snap.snapshots(rdir)[0], "r") as f:
+        names = [n.decode() if isinstance(n, bytes) else str(n) for n in f["materials"]["names"][()]]
+    return names.index(name)
+
+
+def he_share(summary):
+    ph = summary["phase_seconds"]
+    step = sum(v for k, v in ph.items() if k != "output")
+    return (ph.get("materials", 0) + ph.get("reaction", 0)) / step, ph.get("reaction", 0) / step
+
+
+def energy_check(rep, name, summary, mass):
+    """The explosive starts at rest with e = 0 (total energy 0): the scale is the heat of reaction."""
+    c = summary["conservation"]
+    qm = Q * mass
+    err = abs(c["energy_final"] + c["energy_removed"] - c["energy_initial"]) / qm
+    rep.check(f"{name}: |energy change| / (Q m_HE)", err, 0.0, "<= 5e-3", err <= 5e-3)
+    m = c["mass_relative_error"]
+    rep.check(f"{name}: mass relative error (removed mass booked)", m, 0.0, "<= 1e-14", m <= 1e-14)
+
+
+# ---------------------------------------------------------------------------------------------
+# Planar detonation
+
+
+def case_he_planar(rep, csph, out, threads):
+    deck = os.path.join(DECKS, "he_planar.toml")
+    d = read_deck("he_planar.toml")
+    cj = cj_state()
+    vn = von_neumann(cj["d"])
+    rep.info("CJ from Table II JWL: D (Table II 8.78)", cj["d"], D_TABLE, "computed here")
+    rep.info("CJ from Table II JWL: P (Table II 36.78)", cj["p"], P_TABLE, "computed here")
+    rep.info("von Neumann spike P (unreacted Hugoniot at U_s = D_CJ)", vn["p"], "", "computed here")
+    rdir, summ = run_csph(rep, csph, deck, out, "he_planar", (), threads)
+    dx = d["bodies"][0]["spacing"]
+    w = d["bodies"][0]["shape"]["box"]["hi"][1]
+    k = int(round((w / dx) ** 2))
+    t_end = d["run"]["t_end"]
+    ts, xf, prof = [], [], []
+    for path in snap.snapshots(rdir):
+        s = snap.load(path)
+        if s["time"] <= 0:
+            continue
+        x = s["position"][:, 0]
+        xc, lc = layer_means(x, s["reaction_progress"], k)
+        _, pc = layer_means(x, s["pressure"], k)
+        ts.append(s["time"])
+        xf.append(crossing(xc, lc, 0.5))
+        prof.append((s["time"], xc, pc, lc))
+    ts, xf = np.array(ts), np.array(xf)
+    late = ts >= 0.4 * t_end
+    D = np.polyfit(ts[late], xf[late], 1)[0]
+    rep.rel("he_planar: steady front speed (lambda = 0.5, t >= 0.4 t_end)", D, cj["d"], 0.01)
+    # Pressure behind the reaction zone: layer-mean p where lambda first reaches 0.99 behind the front.
+    t, xc, pc, lc = prof[-1]
+    i_front = int(np.where(lc > 0.5)[0].max())
+    j = i_front
+    while j > 0 and lc[j] < 0.99:
+        j -= 1
+    p_behind = pc[j]
+    rep.rel(f"he_planar t = {t:g}: p where lambda reaches 0.99 behind the front", p_behind, cj["p"], 0.05)
+    rep.info(f"he_planar t = {t:g}: peak layer-mean p (spike, unresolved)", pc.max(), vn["p"], "von Neumann")
+    xi, pt, ut = taylor_wave(cj)
+    rep.info("Taylor wave: plateau p at the wall (u = 0)", pt[-1], "", "computed here")
+    sel = (xc > 0.3 * xi[-1] * t) & (xc < 0.6 * xi[-1] * t)  # well inside the plateau
+    rep.rel(f"he_planar t = {t:g}: plateau p at the wall side", pc[sel].mean(), pt[-1], 0.05)
+    rho = snap.at_time(rdir, t)
+    energy_check(rep, "he_planar", summ, float(rho["mass"].sum()))
+    share, share_r = he_share(summ)
+    rep.info("he_planar: HE share of step time (materials + reaction)", share, "<= 0.30", "target, not asserted")
+    rep.info("he_planar: reaction phase share of step time", share_r, "", "")
+
+    fig, axs = plt.subplots(1, 2, figsize=(14, 4.8), layout="constrained")
+    for (tt, xc_, pc_, lc_) in prof:
+        axs[0].plot(xc_, pc_, "-", lw=0.9, label=f"t = {tt:.2g} µs" if tt in (prof[0][0], prof[-1][0]) else None)
+        axs[1].plot(xc_ / tt, pc_, "-", lw=0.8, color=plt.cm.viridis(tt / t_end))
+    axs[1].plot(xi, pt, "k--", lw=1.5, label="Taylor wave behind CJ (Table II JWL)")
+    axs[1].plot([cj["d"], cj["d"]], [cj["p"], vn["p"]], "r:", lw=1.5, label=f"ZND spike {vn['p']:.1f} GPa at D_CJ")
+    axs[1].axhline(cj["p"], color="0.5", ls=":", lw=1, label=f"P_CJ = {cj['p']:.2f} GPa")
+    axs[1].set_xlim(0, 1.15 * cj["d"])
+    axs[0].set_xlabel("x (mm)")
+    axs[1].set_xlabel("x / t (km/s)")
+    for ax in axs:
+        ax.set_ylabel("pressure (GPa), layer means")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper left")
+    fig.suptitle(f"PBX-9404 planar detonation from a wall: front speed {D:.3f} km/s (D_CJ {cj['d']:.3f}), "
+                 f"spacing {dx:g} mm")
+    return save_fig(fig, out, "he_planar")
+
+
+# ---------------------------------------------------------------------------------------------
+# Spherical detonation
+
+
+def case_he_spherical(rep, csph, out, threads):
+    deck = os.path.join(DECKS, "he_spherical.toml")
+    d = read_deck("he_spherical.toml")
+    cj = cj_state()
+    rdir, summ = run_csph(rep, csph, deck, out, "he_spherical", (), threads)
+    L = d["bodies"][0]["shape"]["box"]["hi"][0]
+    dx = d["bodies"][0]["spacing"]
+    ts, rf, prof = [], [], []
+    for path in snap.snapshots(rdir):
+        s = snap.load(path)
+        if s["time"] <= 0:
+            continue
+        r = np.linalg.norm(s["position"], axis=1)
+        edges = np.arange(0.0, L + 1e-9, dx)
+        idx = np.digitize(r, edges) - 1
+        nb = len(edges) - 1
+        lam = np.array([s["reaction_progress"][idx == b].mean() if np.any(idx == b) else np.nan for b in range(nb)])
+        pr = np.array([s["pressure"][idx == b].mean() if np.any(idx == b) else np.nan for b in range(nb)])
+        rc = 0.5 * (edges[1:] + edges[:-1])
+        ok = np.isfinite(lam) & (rc < L - 2 * dx)
+        ts.append(s["time"])
+        rf.append(crossing(rc[ok], lam[ok], 0.5))
+        prof.append((s["time"], rc, pr))
+    ts, rf = np.array(ts), np.array(rf)
+    good = np.isfinite(rf) & (rf < L - 3 * dx)
+    late = good & (ts >= ts[good][len(ts[good]) // 2])
+    D = np.polyfit(ts[late], rf[late], 1)[0]
+    rep.rel("he_spherical: front speed dR/dt (later half)", D, cj["d"], 0.05)
+    rep.check("he_spherical: front radius increases monotonically", float(np.min(np.diff(rf[good]))), 0.0,
+              "> 0", bool(np.all(np.diff(rf[good]) > 0)))
+    s0 = snap.at_time(rdir, 0.0)
+    energy_check(rep, "he_spherical", summ, float(s0["mass"].sum()))
+    fig, axs = plt.subplots(1, 2, figsize=(14, 4.8), layout="constrained")
+    axs[0].plot(ts, rf, "o-", label="csph: radius where the shell-mean lambda = 0.5")
+    tt = np.linspace(0, ts.max(), 10)
+    axs[0].plot(tt, rf[late][0] + cj["d"] * (tt - ts[late][0]), "k--", label=f"slope D_CJ = {cj['d']:.3f} km/s")
+    axs[0].set_xlabel("t (µs)")
+    axs[0].set_ylabel("front radius (mm)")
+    for (t, rc, pr) in prof:
+        axs[1].plot(rc, pr, "-", lw=0.9, color=plt.cm.viridis(t / ts.max()))
+    axs[1].axhline(cj["p"], color="0.5", ls=":", label="P_CJ")
+    axs[1].set_xlabel("r (mm)")
+    axs[1].set_ylabel("shell-mean pressure (GPa)")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"PBX-9404 diverging detonation from a point (octant, spacing {dx:g} mm): dR/dt = {D:.3f} km/s")
+    return save_fig(fig, out, "he_spherical")
+
+
+# ---------------------------------------------------------------------------------------------
+# Shock initiation by a flyer
+
+FLYER_SPEEDS = (0.2, 0.35, 0.5, 0.7, 1.0)   # km/s, copper
+CU = (8.93, 3.94, 1.489)                     # cu_ofhc library set: rho0, c0, s
+
+
+def input_pressure(v):
+    """Impedance match of the copper flyer (linear Us-up) with the unreacted PBX-9404 Hugoniot."""
+    up, p = unreacted_hugoniot()
+    o = np.argsort(up)
+    up, p = up[o], p[o]
+    rho, c, s = CU
+    w = v - up  # copper's particle-velocity jump
+    pf = rho * (c + s * w) * w
+    i = int(np.argmax(p - pf >= 0))
+    a, b = i - 1, i
+    fa, fb = p[a] - pf[a], p[b] - pf[b]
+    t = -fa / (fb - fa)
+    return p[a] + t * (p[b] - p[a]), up[a] + t * (up[b] - up[a])
+
+
+def case_he_shock_initiation(rep, csph, out, threads):
+    deck = os.path.join(DECKS, "he_shock_initiation.toml")
+    d = read_deck("he_shock_initiation.toml")
+    cj = cj_state()
+    dx = d["bodies"][1]["spacing"]
+    w = d["bodies"][1]["shape"]["box"]["hi"][1]
+    L = d["bodies"][1]["shape"]["box"]["hi"][0]
+    k = int(round((w / dx) ** 2))
+    p_det = 0.8 * cj["p"]
+    results, tracks = [], []
+    for v in FLYER_SPEEDS:
+        name = f"he_si_v{v:g}"
+        rdir, summ = run_csph(rep, csph, deck, out, name, (f"bodies.0.velocity=[{v},0,0]",), threads)
+        hid = material_id(rdir, d["bodies"][1]["material"])
+        ts, xs, pm = [], [], []
+        run = float("nan")
+        t_run = float("nan")
+        for path in snap.snapshots(rdir):
+            s = snap.load(path)
+            m = s["material"] == hid
+            if s["time"] <= 0 or not np.any(m):
+                continue
+            xc, pc = layer_means(s["position"][m, 0], s["pressure"][m], k)
+            if pc.max() <= 0.2:
+                continue
+            # Leading shock: rightmost layer above 0.5 GPa (the unshocked explosive is at 0).
+            xs_ = crossing(xc, pc, 0.5)
+            ts.append(s["time"])
+            xs.append(xs_)
+            pm.append(pc.max())
+            if math.isnan(run) and pc.max() >= p_det and xs_ < L - 3 * dx:
+                run, t_run = xs_, s["time"]
+        p_in, u_in = input_pressure(v)
+        results.append((v, p_in, run, t_run))
+        tracks.append((v, p_in, np.array(ts), np.array(xs), np.array(pm)))
+        rep.info(f"he_si v = {v:g} km/s: input pressure (impedance match, unreacted Hugoniot)", p_in, "", "GPa")
+        rep.info(f"he_si v = {v:g} km/s: run distance to detonation (p >= 0.8 P_CJ)", run, "",
+                 "mm (nan: none in the sample)")
+    det = [(p, r) for (_, p, r, _) in results if not math.isnan(r)]
+    none = [p for (_, p, r, _) in results if math.isnan(r)]
+    mono = len(det) >= 3 and all(det[i + 1][1] < det[i][1] for i in range(len(det) - 1))
+    rep.check("he_si: run distance falls as the input pressure rises (detonating runs)",
+              len(det), ">= 3 runs", "strictly decreasing", mono)
+    thr_ok = len(none) >= 1 and max(none) < min(p for p, _ in det) if det else False
+    rep.check("he_si: no detonation below a threshold pressure (lowest speeds)",
+              max(none) if none else float("nan"), "below every detonating input", "", bool(thr_ok))
+
+    fig, axs = plt.subplots(1, 2, figsize=(14, 4.8), layout="constrained")
+    for (v, p_in, ts, xs, pm) in tracks:
+        axs[0].plot(ts, xs, ".-", ms=3, lw=0.8, label=f"v = {v:g} km/s, P_in = {p_in:.1f} GPa")
+    axs[0].plot([0, 1.2], [0, 1.2 * cj["d"]], "k:", lw=1, label="slope D_CJ")
+    axs[0].set_xlabel("t (µs)")
+    axs[0].set_ylabel("leading-shock position in the explosive (mm)")
+    axs[0].set_ylim(0, L)
+    pp = [p for p, _ in det]
+    rr = [r for _, r in det]
+    axs[1].loglog(pp, rr, "o-", label="csph: run distance to detonation")
+    for p in none:
+        axs[1].plot([p], [L], "v", color="C3", label=f"no detonation within {L:g} mm")
+    axs[1].set_xlabel("input pressure (GPa)")
+    axs[1].set_ylabel("run distance (mm)")
+    for ax in axs:
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8)
+    fig.suptitle(f"PBX-9404 shock initiation by copper flyers (spacing {dx:g} mm): Pop plot")
+    return save_fig(fig, out, "he_shock_initiation")
+
+
+CASES = {"he_planar": case_he_planar, "he_spherical": case_he_spherical,
+         "he_shock_initiation": case_he_shock_initiation}
