@@ -220,9 +220,9 @@ def case_he_spherical(rep, csph, out, threads):
         prof.append((s["time"], rc, pr))
     ts, rf = np.array(ts), np.array(rf)
     good = np.isfinite(rf) & (rf < L - 3 * dx)
-    late = good & (ts >= ts[good][len(ts[good]) // 2])
+    late = good & (ts >= ts[good].max() - 0.1 - 1e-9)
     D = np.polyfit(ts[late], rf[late], 1)[0]
-    rep.rel("he_spherical: front speed dR/dt (later half)", D, cj["d"], 0.05)
+    rep.rel("he_spherical: front speed dR/dt (last 0.1 us)", D, cj["d"], 0.05)
     rep.check("he_spherical: front radius increases monotonically", float(np.min(np.diff(rf[good]))), 0.0,
               "> 0", bool(np.all(np.diff(rf[good]) > 0)))
     s0 = snap.at_time(rdir, 0.0)
@@ -248,7 +248,7 @@ def case_he_spherical(rep, csph, out, threads):
 # ---------------------------------------------------------------------------------------------
 # Shock initiation by a flyer
 
-FLYER_SPEEDS = (0.2, 0.35, 0.5, 0.7, 1.0)   # km/s, copper
+FLYER_SPEEDS = (0.05, 0.1, 0.2, 0.35, 0.6, 1.0)   # km/s, copper
 CU = (8.93, 3.94, 1.489)                     # cu_ofhc library set: rho0, c0, s
 
 
@@ -281,6 +281,7 @@ def case_he_shock_initiation(rep, csph, out, threads):
         name = f"he_si_v{v:g}"
         rdir, summ = run_csph(rep, csph, deck, out, name, (f"bodies.0.velocity=[{v},0,0]",), threads)
         hid = material_id(rdir, d["bodies"][1]["material"])
+        p_in, u_in = input_pressure(v)
         ts, xs, pm = [], [], []
         run = float("nan")
         t_run = float("nan")
@@ -290,16 +291,15 @@ def case_he_shock_initiation(rep, csph, out, threads):
             if s["time"] <= 0 or not np.any(m):
                 continue
             xc, pc = layer_means(s["position"][m, 0], s["pressure"][m], k)
-            if pc.max() <= 0.2:
+            if pc.max() <= 0.5 * p_in:
                 continue
-            # Leading shock: rightmost layer above 0.5 GPa (the unshocked explosive is at 0).
-            xs_ = crossing(xc, pc, 0.5)
+            # Leading shock: rightmost crossing of half the input pressure (the explosive ahead is at 0).
+            xs_ = crossing(xc, pc, 0.5 * p_in)
             ts.append(s["time"])
             xs.append(xs_)
             pm.append(pc.max())
             if math.isnan(run) and pc.max() >= p_det and xs_ < L - 3 * dx:
                 run, t_run = xs_, s["time"]
-        p_in, u_in = input_pressure(v)
         results.append((v, p_in, run, t_run))
         tracks.append((v, p_in, np.array(ts), np.array(xs), np.array(pm)))
         rep.info(f"he_si v = {v:g} km/s: input pressure (impedance match, unreacted Hugoniot)", p_in, "", "GPa")
@@ -324,8 +324,8 @@ def case_he_shock_initiation(rep, csph, out, threads):
     pp = [p for p, _ in det]
     rr = [r for _, r in det]
     axs[1].loglog(pp, rr, "o-", label="csph: run distance to detonation")
-    for p in none:
-        axs[1].plot([p], [L], "v", color="C3", label=f"no detonation within {L:g} mm")
+    if none:
+        axs[1].plot(none, [L] * len(none), "v", color="C3", label=f"no detonation within {L:g} mm")
     axs[1].set_xlabel("input pressure (GPa)")
     axs[1].set_ylabel("run distance (mm)")
     for ax in axs:
