@@ -153,14 +153,17 @@ def case_he_planar(rep, csph, out, threads):
     late = ts >= 0.4 * t_end
     D = np.polyfit(ts[late], xf[late], 1)[0]
     rep.rel("he_planar: steady front speed (lambda = 0.5, t >= 0.4 t_end)", D, cj["d"], 0.01)
-    # Pressure behind the reaction zone: layer-mean p where lambda first reaches 0.99 behind the front.
+    # Pressure behind the reaction zone. The zone (about 0.25 mm at P_CJ) spans 1-2 particles, so the
+    # layer-mean peak mixes the spike and the CJ point. The CJ pressure is taken as the Taylor-wave
+    # profile behind the front, fitted by a line over [x_f - 1.5, x_f - 0.4] mm and extrapolated to
+    # the front x_f (lambda = 0.5).
     t, xc, pc, lc = prof[-1]
-    i_front = int(np.where(lc > 0.5)[0].max())
-    j = i_front
-    while j > 0 and lc[j] < 0.99:
-        j -= 1
-    p_behind = pc[j]
-    rep.rel(f"he_planar t = {t:g}: p where lambda reaches 0.99 behind the front", p_behind, cj["p"], 0.05)
+    x_front = crossing(xc, lc, 0.5)
+    win = (xc > x_front - 1.5) & (xc < x_front - 0.4)
+    a, b = np.polyfit(xc[win], pc[win], 1)
+    p_behind = a * x_front + b
+    rep.rel(f"he_planar t = {t:g}: p behind the reaction zone (Taylor wave extrapolated to the front)",
+            p_behind, cj["p"], 0.05)
     rep.info(f"he_planar t = {t:g}: peak layer-mean p (spike, unresolved)", pc.max(), vn["p"], "von Neumann")
     xi, pt, ut = taylor_wave(cj)
     rep.info("Taylor wave: plateau p at the wall (u = 0)", pt[-1], "", "computed here")
