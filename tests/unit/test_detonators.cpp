@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <tuple>
 
@@ -162,6 +163,44 @@ TEST(Detonators, RemovedGasIsBookedSoConservationCloses) {
   EXPECT_EQ(ur.count, 0);
   const double err_hydro = std::abs(u1.energy() - u0.energy());
   EXPECT_LT(err, 2.0 * err_hydro + 1e-4 * q);  // removal adds no error of its own
+}
+
+}  // namespace csph
+
+namespace csph {
+
+TEST(Detonators, RestartContinuesBitwiseWithReactionDetonatorAndRemoval) {
+  // Checkpoint at 0.05 us; a detonator fires at 0.07 us and gas is removed after it.
+  const SimulationConfig cfg =
+      parse_deck(deck("\n[[detonators]]\nposition = [0.5, 0.5, 0.5]\nradius = 0.25\n"
+                      "\n[[detonators]]\nposition = [0.1, 0.1, 0.1]\ntime = 0.07\n",
+                      "removal_pressure = 3.0\n"),
+                 "test.toml");
+  const std::string ck = ::testing::TempDir() + "csph_he_restart.h5";
+  Simulation a(cfg);
+  a.initialize();
+  while (a.time() < 0.05) a.step();
+  a.write_checkpoint_file(ck);
+  const std::int64_t removed_at_ck = a.removed().count;
+  Simulation b(cfg);
+  b.initialize_from_checkpoint(ck);
+  while (a.time() < 0.12) a.step();
+  while (b.time() < 0.12) b.step();
+  EXPECT_GT(a.removed().count, removed_at_ck);
+  ASSERT_EQ(a.removed().count, b.removed().count);
+  ASSERT_EQ(a.particles().n_owned(), b.particles().n_owned());
+  EXPECT_EQ(a.time(), b.time());
+  const auto& pa = a.particles();
+  const auto& pb = b.particles();
+  for (std::size_t i = 0; i < pa.n_owned(); ++i) {
+    ASSERT_EQ(pa[F::id][i], pb[F::id][i]);
+    EXPECT_EQ(pa[F::reaction_progress][i], pb[F::reaction_progress][i]);
+    EXPECT_EQ(pa[F::specific_energy][i], pb[F::specific_energy][i]);
+    EXPECT_EQ(pa[F::he_solid_volume][i], pb[F::he_solid_volume][i]);
+    EXPECT_EQ(norm(pa[F::position][i] - pb[F::position][i]), 0.0);
+  }
+  EXPECT_EQ(a.removed().removed.internal, b.removed().removed.internal);
+  std::remove(ck.c_str());
 }
 
 }  // namespace csph
