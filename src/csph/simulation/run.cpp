@@ -42,7 +42,10 @@ int checkpoint_threads(const std::string& path) {
 }  // namespace
 
 void Simulation::log(const std::string& line) {
-  if (log_.is_open()) log_ << line << '\n' << std::flush;
+  if (log_.is_open())
+    log_ << line << '\n' << std::flush;
+  else
+    pending_log_.push_back(line);  // before run() opens the log (e.g. detonators at t = 0)
 }
 
 void Simulation::open_run_dir(const std::string& dir, bool restarting) {
@@ -91,6 +94,8 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
                     cfg_.materials[m].def.eos, cfg_.materials[m].def.source));
   if (!restarting) {
     log("fresh start");
+    for (const auto& l : pending_log_) log(l);
+    pending_log_.clear();
     return;
   }
   log(fmt::format("restart from {} at t = {} us, step {}", last_checkpoint_, t_, step_));

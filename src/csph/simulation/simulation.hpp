@@ -66,6 +66,7 @@ class Simulation {
   void fire_detonators(double t_lo, double t_hi);  // those with t_lo < time <= t_hi
   void remove_particles();                         // at a rebuild; booked in removed_
   bool has_reactive_ = false;
+  std::vector<std::string> pending_log_;  // lines logged before the log file is open
   int ph_he_ = -1;
 
   SimulationConfig cfg_;
