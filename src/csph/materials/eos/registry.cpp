@@ -55,11 +55,11 @@ std::unique_ptr<EosModel> make_jwl_two_phase(const ParamSet& p) {
   x.Q = p.get("Q");
   for (auto [k, pre] : {std::pair{&x.solid, "solid_"}, std::pair{&x.gas, "gas_"}}) {
     const std::string s(pre);
-    *k = {p.get(s + "A"), p.get(s + "B"), p.get(s + "R1"), p.get(s + "R2"), p.get(s + "omega"),
-          p.get(s + "cv")};
+    *k = {p.get(s + "A"),  p.get(s + "B"),     p.get(s + "R1"),
+          p.get(s + "R2"), p.get(s + "omega"), p.get(s + "cv")};
   }
-  x.rate = {p.get("ig_I"), p.get("ig_J"), p.get("ig_x"), p.get("ig_y"), p.get("ig_r"),
-            p.get("ig_z")};
+  x.rate = {p.get("ig_I"), p.get("ig_J"), p.get("ig_x"),
+            p.get("ig_y"), p.get("ig_r"), p.get("ig_z")};
   x.riemann_solid = {p.get("riemann_c_solid"), p.get("riemann_s_solid")};
   x.riemann_gas = {p.get("riemann_c_gas"), p.get("riemann_s_gas")};
   o.riemann_c_thermo = p.get("riemann_c_thermo") != 0.0;
@@ -86,30 +86,29 @@ std::vector<ParamSpec> jwl_two_phase_specs() {
     v.push_back({s + "cv", "MJ/(kg K)", "specific heat c_v, " + w, k->cv, 0.0, 1.0, true});
   }
   const explosive::IgnitionGrowthParams& r = d.rate;
-  v.insert(v.end(),
-           {{"ig_I", "1/us", "Eq. 5 ignition coefficient I", r.I, 0.0, 1e6, false},
-            {"ig_J", "1/us GPa^-z", "Eq. 5 growth coefficient", r.J, 0.0, 1e6, false},
-            {"ig_x", "1", "Eq. 5 exponent of (1 - lambda)", r.x, 0.0, 1.0, false},
-            {"ig_y", "1", "Eq. 5 exponent of lambda (2/9 paper, 2/3 Lee-Tarver)", r.y, 0.0, 1.0,
-             false},
-            {"ig_r", "1", "Eq. 5 exponent of the compression eta", r.r, 0.0, 20.0, false},
-            {"ig_z", "1", "Eq. 5 exponent of the pressure", r.z, 0.0, 10.0, false},
-            {"riemann_c_solid", "km/s", "Eq. 14 c_s (unreacted Us-up intercept)",
-             d.riemann_solid.c, 0.0, 100.0, true},
-            {"riemann_s_solid", "1", "Eq. 15 s_s (unreacted Us-up slope)", d.riemann_solid.s, 0.0,
-             10.0, true},
-            {"riemann_c_gas", "km/s", "Eq. 14 c_g = c_CJ", d.riemann_gas.c, 0.0, 100.0, true},
-            {"riemann_s_gas", "1", "Eq. 15 s_g = (omega_g + 2)/2", d.riemann_gas.s, 0.0, 10.0,
-             true},
-            {"riemann_c_thermo", "1", "1: c = max(Eq. 14, isentropic mixture c); 0: Eq. 14", 0.0,
-             0.0, 1.0, false},
-            {"removal_pressure", "GPa",
-             "fully reacted gas below this pressure is removed at a rebuild (0: never)", 1.0, 0.0,
-             1e3, false},
-            {"tension_limit", "GPa", "largest tension a contact carries (0: none)", 0.0, 0.0, 1e300,
-             false},
-            {"ig_tol", "1", "local error tolerance of the Eq. 5 sub-cycling", 1e-8, 1e-14, 1e-2,
-             false}});
+  v.insert(
+      v.end(),
+      {{"ig_I", "1/us", "Eq. 5 ignition coefficient I", r.I, 0.0, 1e6, false},
+       {"ig_J", "1/us GPa^-z", "Eq. 5 growth coefficient", r.J, 0.0, 1e6, false},
+       {"ig_x", "1", "Eq. 5 exponent of (1 - lambda)", r.x, 0.0, 1.0, false},
+       {"ig_y", "1", "Eq. 5 exponent of lambda (2/9 paper, 2/3 Lee-Tarver)", r.y, 0.0, 1.0, false},
+       {"ig_r", "1", "Eq. 5 exponent of the compression eta", r.r, 0.0, 20.0, false},
+       {"ig_z", "1", "Eq. 5 exponent of the pressure", r.z, 0.0, 10.0, false},
+       {"riemann_c_solid", "km/s", "Eq. 14 c_s (unreacted Us-up intercept)", d.riemann_solid.c, 0.0,
+        100.0, true},
+       {"riemann_s_solid", "1", "Eq. 15 s_s (unreacted Us-up slope)", d.riemann_solid.s, 0.0, 10.0,
+        true},
+       {"riemann_c_gas", "km/s", "Eq. 14 c_g = c_CJ", d.riemann_gas.c, 0.0, 100.0, true},
+       {"riemann_s_gas", "1", "Eq. 15 s_g = (omega_g + 2)/2", d.riemann_gas.s, 0.0, 10.0, true},
+       {"riemann_c_thermo", "1", "1: c = max(Eq. 14, isentropic mixture c); 0: Eq. 14", 0.0, 0.0,
+        1.0, false},
+       {"removal_pressure", "GPa",
+        "fully reacted gas below this pressure is removed at a rebuild (0: never)", 1.0, 0.0, 1e3,
+        false},
+       {"tension_limit", "GPa", "largest tension a contact carries (0: none)", 0.0, 0.0, 1e300,
+        false},
+       {"ig_tol", "1", "local error tolerance of the Eq. 5 sub-cycling", 1e-8, 1e-14, 1e-2,
+        false}});
   return v;
 }
 
@@ -131,17 +130,15 @@ const std::vector<EosEntry>& eos_registry() {
         {"c0", "km/s", "bulk sound speed of the Us-up fit", std::nullopt, 0.0, 100.0, true},
         {"s", "1", "Us-up slope", std::nullopt, 0.0, 10.0, true},
         {"gamma0", "1", "Grueneisen coefficient", std::nullopt, 0.0, 10.0, false},
-        {"gruneisen_q", "1", "Gamma rho = Gamma0 rho0^q rho^(1-q); 0 = Eq. 17 as printed", 0.0,
-         0.0, 1.0, false},
+        {"gruneisen_q", "1", "Gamma rho = Gamma0 rho0^q rho^(1-q); 0 = Eq. 17 as printed", 0.0, 0.0,
+         1.0, false},
         {"c_floor", "1", "sound speed floor in tension, fraction of c0", 0.1, 0.0, 1.0, true},
         {"tension_limit", "GPa", "largest tension a contact carries (default: unlimited)", 1e300,
          0.0, 1e300, false}},
        &make_mie_gruneisen},
       {"jwl_two_phase",
        "two-phase JWL (solid + products in P-T equilibrium) with ignition and growth",
-       "shell-paper Sec. III B, Eqs. 5-15, Table II",
-       jwl_two_phase_specs(),
-       &make_jwl_two_phase},
+       "shell-paper Sec. III B, Eqs. 5-15, Table II", jwl_two_phase_specs(), &make_jwl_two_phase},
   };
   return table;
 }
