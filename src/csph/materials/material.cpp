@@ -27,6 +27,7 @@ std::vector<int> Material::required_fields() const {
       f.push_back(k);
     for (int k : strength_->extra_fields()) f.push_back(k);
   }
+  for (int k : eos_->required_fields()) f.push_back(k);
   return f;
 }
 

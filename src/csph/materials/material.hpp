@@ -47,6 +47,7 @@ class Material {
   void correct_state(ParticleStore& ps, std::size_t b, std::size_t e, double dt) const {
     if (strength_) strength_->correct_state(ps, b, e, dt);
   }
+  bool reactive() const { return eos_->reactive(); }  // an explosive (reaction_progress)
 
  private:
   MaterialDef def_;

@@ -40,7 +40,9 @@ void Simulation::build_materials() {
     for (int f : materials_.back()->required_fields()) ps_.enable(f);
     pair_opt_.shear_modulus.push_back(materials_.back()->shear_modulus());
     has_strength_ = has_strength_ || materials_.back()->strength() != nullptr;
+    has_reactive_ = has_reactive_ || materials_.back()->reactive();
   }
+  if (has_reactive_) ph_he_ = timer_.phase("reaction");
 }
 
 void Simulation::initialize() {
@@ -48,6 +50,7 @@ void Simulation::initialize() {
   for (const auto& b : cfg_.bodies) body_mat.push_back(cfg_.material_id(b.material));
   fill_bodies(cfg_.bodies, body_mat, materials_, cfg_.run.h_factor, ps_);
   for (const auto& src : cfg_.energy_sources) deposit_energy(src, ps_);
+  fire_detonators(-1.0, 0.0);  // detonators at t = 0
   particles_initial_ = ps_.n_owned();
   t_ = 0;
   step_ = 0;
@@ -83,6 +86,7 @@ void Simulation::step() {
   // After the drift: the list must cover the positions the pair loop sees.
   if (needs_rebuild()) {
     PhaseTimer::Scope s(timer_, ph_nb_);
+    if (has_reactive_) remove_particles();  // expanded reacted gas, booked at the half step
     rebuild();
   }
   evaluate_rates();  // phases: materials, (gradients), halo, pair loop
@@ -95,6 +99,10 @@ void Simulation::step() {
     for (std::size_t m = 0; m < materials_.size(); ++m)
       if (ranges_[m].second > ranges_[m].first)
         materials_[m]->correct_state(ps_, ranges_[m].first, ranges_[m].second, dt_);
+  }
+  if (has_reactive_) {
+    PhaseTimer::Scope s(timer_, ph_he_);
+    advance_reactions(t_, dt_);  // Eq. 5 over the step, then detonators due in (t, t + dt]
   }
   t_ += dt_;
   ++step_;
