@@ -10,6 +10,10 @@ C: a copy of A's directory restarted in place from the same checkpoint (default 
 D: a restart of a checkpoint written by the restarted run B (a chain of restarts).
 E: a restart with another thread count says that it is not bitwise.
 F: run.max_steps stops the run with a checkpoint, counting steps from the start of the run.
+G: checkpoints do not perturb a run: a run that writes a wall-clock checkpoint after every step
+   ends bitwise equal to a never-checkpointed run (a checkpoint stores the neighbour-list build
+   state, so neither run is forced to rebuild), and a restart from one of its mid-run checkpoints
+   ends bitwise equal to the never-checkpointed run too.
 """
 import os
 import shutil
@@ -114,5 +118,36 @@ r = ctx.run(["restart", os.path.join(F, "checkpoints", "ckpt_000010.h5"), "--thr
 ctx.expect_rc(r, 0, "F: restart with max_steps lifted")
 sf = it.summary(F)
 ctx.check(sf["status"] == "completed" and sf["t"] == sf["t_end"], "F: continued to t_end")
+
+# G: a never-checkpointed run N, and a run W with a wall-clock checkpoint after every step (both
+# with checkpoint_every = 0, so that no step is shortened to land on a checkpoint time).
+N, W, WR = ctx.path("N"), ctx.path("W"), ctx.path("WR")
+no_ckpt = ["--set", "output.checkpoint_every=0", "--set", "output.checkpoint_every_minutes=0"]
+r = ctx.run(["run", deck, "-o", N, "--threads", "2"] + no_ckpt)
+ctx.expect_rc(r, 0, "G: never-checkpointed run N")
+ctx.check(it.files(N, "checkpoints") == [], "G: N wrote no checkpoint", f"{it.files(N, 'checkpoints')}")
+r = ctx.run(["run", deck, "-o", W, "--threads", "2", "--set", "output.checkpoint_every=0",
+             "--set", "output.checkpoint_every_minutes=1e-9"])
+ctx.expect_rc(r, 0, "G: run W with a wall-clock checkpoint after every step")
+ck_w = it.files(W, "checkpoints")
+ctx.check(len(ck_w) >= 10, "G: W wrote a checkpoint after (nearly) every step", f"{len(ck_w)}")
+sn, sw = it.summary(N), it.summary(W)
+ctx.check(sn["steps"] == sw["steps"], "G: W takes the same steps as N", f"{sw['steps']} vs {sn['steps']}")
+snaps_n = it.files(N, "snapshots")
+ctx.check(snaps_n == it.files(W, "snapshots"), "G: W writes the snapshots N writes")
+for s in snaps_n:
+    d = it.h5_datasets_equal(os.path.join(N, "snapshots", s), os.path.join(W, "snapshots", s))
+    ctx.check(not d, f"G: W's {s} bitwise equal to N's", "; ".join(d))
+if ck_w:
+    mid = ck_w[len(ck_w) // 2]
+    r = ctx.run(["restart", os.path.join(W, "checkpoints", mid), "-o", WR, "--threads", "2"] + no_ckpt)
+    ctx.expect_rc(r, 0, f"G: restart of W's mid-run checkpoint {mid}")
+    last = snaps_n[-1]
+    ctx.check(last in it.files(WR, "snapshots"), f"G: the restart writes the final snapshot {last}")
+    if last in it.files(WR, "snapshots"):
+        d = it.h5_datasets_equal(os.path.join(N, "snapshots", last), os.path.join(WR, "snapshots", last))
+        ctx.check(not d, f"G: restarted final {last} bitwise equal to the never-checkpointed run's",
+                  "; ".join(d))
+    ctx.check(it.summary(WR)["steps"] == sn["steps"], "G: the restart ends at N's step count")
 
 sys.exit(it.finish(ctx))

@@ -345,7 +345,9 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   int checked = 0;
   for (int k = 0; k < kFieldCount; ++k) {
     const FieldSpec& s = kFieldTable[k];
-    if (!ps.enabled(k) || !(s.role == Role::evolved || s.role == Role::rate || s.output)) continue;
+    if (!ps.enabled(k) ||
+        !(s.role == Role::evolved || s.role == Role::rate || s.role == Role::list || s.output))
+      continue;
     ASSERT_TRUE(back.enabled(k)) << s.name;
     EXPECT_EQ(0, std::memcmp(back.data(k), ps.data(k), n * element_bytes(s.type))) << s.name;
     ++checked;

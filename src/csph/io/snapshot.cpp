@@ -35,7 +35,8 @@ const char* kind_name(FileKind kind) {
 bool writes_field(int k, FileKind kind) {
   const FieldSpec& s = kFieldTable[k];
   if (s.output) return true;
-  return kind == FileKind::checkpoint && (s.role == Role::evolved || s.role == Role::rate);
+  return kind == FileKind::checkpoint &&
+         (s.role == Role::evolved || s.role == Role::rate || s.role == Role::list);
 }
 
 void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMeta& meta,

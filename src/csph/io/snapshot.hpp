@@ -45,7 +45,7 @@ enum class FileKind { snapshot, checkpoint };
 inline constexpr std::int64_t kFormatVersion = 1;
 
 // Whether field `k` goes into a file of this kind (if enabled): output fields for snapshots,
-// output plus every evolved and rate field for checkpoints.
+// output plus every evolved, rate and list field for checkpoints.
 bool writes_field(int k, FileKind kind);
 
 // Root attributes, /particles and /materials into an open file.

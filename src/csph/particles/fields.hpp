@@ -17,8 +17,9 @@ enum class FieldType : std::uint8_t { f64, vec3, sym6, i64, i32 };
 
 // evolved: state integrated in time (in checkpoints). rate: time derivatives the integrator reuses
 // across a step boundary (in checkpoints). derived: recomputed from evolved state. scratch: lives
-// within a step only.
-enum class Role : std::uint8_t { evolved, rate, derived, scratch };
+// within a step only. list: neighbour-list build state carried across steps (in checkpoints, so
+// that a restart continues with the same list; optional when a checkpoint is read).
+enum class Role : std::uint8_t { evolved, rate, derived, scratch, list };
 
 // Which particles carry the field: all of them, or only those whose material asks for it.
 enum class Presence : std::uint8_t { always, on_demand };
@@ -70,8 +71,8 @@ inline constexpr FieldSpec table[] = {
   {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, false, "largest pair signal speed, for the time-step vote"},
   {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, false, "v at the half step (integrator)"},
   {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, false, "rho at the half step (integrator)"},
-  {"position_build",      "mm",     vec3, scratch, always,    false, false, false, "position at the last neighbour-list build"},
-  {"smoothing_length_build", "mm",  f64,  scratch, always,    false, false, false, "h at the last neighbour-list build"},
+  {"position_build",      "mm",     vec3, list,    always,    false, false, false, "position at the last neighbour-list build"},
+  {"smoothing_length_build", "mm",  f64,  list,    always,    false, false, false, "h at the last neighbour-list build"},
   {"energy_half",         "MJ/kg",  f64,  scratch, always,    false, false, false, "e at the half step (integrator)"},
 };
 // clang-format on

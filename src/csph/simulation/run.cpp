@@ -144,10 +144,9 @@ void Simulation::write_checkpoint_file(const std::string& path) {
                  {"pairs_total", pairs_total_},
                  {"threads", omp_get_max_threads()}};
   st.strings = {{"probes", probes_.save_state()}, {"vote_limiter", vote_.limiter}};
+  // The checkpoint holds the list's build state (position_build, smoothing_length_build), from
+  // which the restarted run rebuilds the same list (restore_list): no forced rebuild here.
   write_checkpoint(path, ps_, make_meta(*this), st);
-  // The restarted run rebuilds its neighbour list at its first step; so does this one, so that
-  // both continue identically (bitwise on the same thread count).
-  force_rebuild_ = true;
   last_checkpoint_ = path;
 }
 
@@ -193,7 +192,8 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   vote_.dt = dt_;
   if (auto it = ck.state.strings.find("vote_limiter"); it != ck.state.strings.end())
     vote_.limiter = it->second;
-  force_rebuild_ = true;
+  // Same list as the writing run; a checkpoint without build state forces a rebuild.
+  force_rebuild_ = !restore_list();
   last_checkpoint_ = path;  // named by a failure before this run writes its own
 }
 

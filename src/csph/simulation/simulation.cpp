@@ -168,6 +168,17 @@ void Simulation::rebuild() {
     });
     ps_.permute_owned(perm);
   }
+  build_list();
+  auto xb = ps_[F::position_build];
+  auto hb = ps_[F::smoothing_length_build];
+  const auto x = ps_[F::position];
+  const auto hh = ps_[F::smoothing_length];
+  for (std::size_t i = 0; i < n; ++i) xb[i] = x[i], hb[i] = hh[i];
+}
+
+// Material ranges, ghosts and the neighbour list for the owned particles in their present order.
+void Simulation::build_list() {
+  const std::size_t n = ps_.n_owned();
   ranges_.assign(materials_.size(), {0, 0});
   {
     const auto mat = ps_[F::material];
@@ -191,10 +202,29 @@ void Simulation::rebuild() {
   std::vector<double> radius(ps_.size());
   for (std::size_t i = 0; i < ps_.size(); ++i) radius[i] = (1.0 + cfg_.run.neighbor_skin) * hh[i];
   build_neighbor_list(ps_[F::position], radius, n, nl_);
+}
+
+// After a restart: the list of the last rebuild, rebuilt from the stored build positions and
+// smoothing lengths (the particles are in the order of that rebuild), so that the continuation
+// sees the same ghosts and pairs as the uninterrupted run and needs no forced rebuild. Returns
+// false (nothing done) if the checkpoint held no build state (h_build = 0).
+bool Simulation::restore_list() {
+  const std::size_t n = ps_.n_owned();
+  auto x = ps_[F::position];
+  auto h = ps_[F::smoothing_length];
   auto xb = ps_[F::position_build];
   auto hb = ps_[F::smoothing_length_build];
-  const auto x = ps_[F::position];
-  for (std::size_t i = 0; i < n; ++i) xb[i] = x[i], hb[i] = hh[i];
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(hb[i] > 0)) return false;
+  for (std::size_t i = 0; i < n; ++i) std::swap(x[i], xb[i]), std::swap(h[i], hb[i]);
+  ps_.resize_ghosts(0);
+  build_list();
+  x = ps_[F::position];  // the store may have grown by the ghosts
+  h = ps_[F::smoothing_length];
+  xb = ps_[F::position_build];
+  hb = ps_[F::smoothing_length_build];
+  for (std::size_t i = 0; i < n; ++i) std::swap(x[i], xb[i]), std::swap(h[i], hb[i]);
+  return true;
 }
 
 void Simulation::check_state() const {

@@ -56,6 +56,8 @@ class Simulation {
   void build_materials();
   void init_probes();
   void rebuild();               // wrap, sort, ghosts, neighbour list
+  void build_list();            // material ranges, ghosts, neighbour list (no wrap, no sort)
+  bool restore_list();          // restart: the last rebuild's list from the stored build state
   bool needs_rebuild() const;
   void update_materials();      // EOS (and later strength) per material range
   void evaluate_rates();        // materials + halo + pair loop at the current state
