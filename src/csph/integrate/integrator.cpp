@@ -44,16 +44,22 @@ void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt) {
   auto e = ps[F::specific_energy];
   const auto a = ps[F::acceleration];
   const auto drho = ps[F::density_rate];
-  const auto de = ps[F::energy_rate];
+  auto de = ps[F::energy_rate];
   const auto vh = ps[F::velocity_half];
   const auto rh = ps[F::density_half];
   const auto eh = ps[F::energy_half];
   const double hdt = 0.5 * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_owned(); ++i) {
-    v[i] = vh[i] + hdt * a[i];
+    const Vec3 kick_n = v[i] - vh[i];  // dt/2 a^n (v is still the predicted velocity)
+    const Vec3 kick_n1 = hdt * a[i];   // dt/2 a^{n+1}
+    v[i] = vh[i] + kick_n1;
     rho[i] = pade_density(rh[i], drho[i], hdt);
-    e[i] = eh[i] + hdt * de[i];
+    // Compatible energy (E45): the rates were evaluated at the predicted velocity; re-centred on
+    // the velocities the kicks actually used, kinetic + internal energy is conserved exactly.
+    const Vec3 dk = kick_n1 - kick_n;
+    e[i] = eh[i] + hdt * de[i] - 0.5 * norm2(dk);
+    de[i] -= dot(dk, a[i]);  // the rate re-expressed at v^{n+1}, for the next kick (E46)
   }
   update_smoothing_length(ps, opt.h_factor);
 }

@@ -1,6 +1,6 @@
 #pragma once
 // REFERENCES: physics-notes.md section 5 (Pade density update, predictor-velocity pitfall, time
-// step); docs/equations.md (E40-E44) and docs/architecture.md (time integration).
+// step); docs/equations.md (E40-E46) and docs/architecture.md (time integration).
 // Kick-drift-kick with one pair evaluation per step. Velocity, density and specific energy are
 // advanced by the trapezoidal rule from the rates at the start and at the end of the step; the
 // end-of-step rates are evaluated at the predicted state (PEC), and positions drift with the
@@ -9,7 +9,9 @@
 //   drift:   x^{n+1} = x^n + dt v_half
 //   predict: q~ = q_half + dt/2 qdot^n ; h = eta (m/rho~)^(1/3)
 //   [materials, halo, pair loop at the predicted state -> qdot^{n+1}]
-//   correct: q^{n+1} = q_half + dt/2 qdot^{n+1}
+//   correct: q^{n+1} = q_half + dt/2 qdot^{n+1}, and for e the compatible form (E45-E46)
+//            e^{n+1} = e_half + dt/2 edot^{n+1} - |k1 - k0|^2/2, k0 = dt/2 a^n, k1 = dt/2 a^{n+1},
+//            edot^{n+1} re-expressed at v^{n+1}: kinetic + internal energy conserved exactly
 // Density uses the Pade(1,1) form rho' = rho (2 + eps)/(2 - eps), eps = (drho/dt / rho) dt (E40),
 // which keeps rho positive for |eps| < 2.
 #include <string>

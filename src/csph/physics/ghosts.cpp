@@ -5,6 +5,7 @@ namespace csph {
 void wrap_into_domain(std::span<const BoundarySpec> bounds, ParticleStore& ps) {
   auto x = ps[F::position];
   auto v = ps[F::velocity];
+  auto vh = ps[F::velocity_half];  // the integrator's half-step velocity reflects with v
   for (const auto& b : bounds) {
     for (std::size_t i = 0; i < ps.n_owned(); ++i) {
       if (b.kind == BoundarySpec::Kind::periodic) {
@@ -20,6 +21,7 @@ void wrap_into_domain(std::span<const BoundarySpec> bounds, ParticleStore& ps) {
         if (d < 0) {
           x[i] -= (2.0 * d) * b.normal;
           v[i] -= (2.0 * dot(b.normal, v[i])) * b.normal;
+          vh[i] -= (2.0 * dot(b.normal, vh[i])) * b.normal;
         }
       }
     }
