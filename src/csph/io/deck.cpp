@@ -38,7 +38,7 @@ void read_meta(const Table& root, SimulationConfig& c) {
 
 void read_run(const Table& root, SimulationConfig& c) {
   const Table t = root.table(
-      "run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction", "h_factor", "neighbor_skin", "dt_initial",
+      "run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction", "continuity", "h_factor", "neighbor_skin", "dt_initial",
               "dt_max", "dt_growth", "density_change", "max_steps", "threads"});
   RunSpec& r = c.run;
   r.t_end = t.number("t_end", kPositive);
@@ -47,6 +47,7 @@ void read_run(const Table& root, SimulationConfig& c) {
   r.riemann = t.choice("riemann", r.riemann, {"dukowicz", "acoustic"});
   r.reconstruction = t.choice("reconstruction", r.reconstruction, {"muscl", "none"});
   r.kernel_correction = t.boolean("kernel_correction", r.kernel_correction);
+  r.continuity = t.choice("continuity", r.continuity, {"riemann", "mean"});
   r.h_factor = t.number("h_factor", r.h_factor, Range{0.8, 3.0});
   r.neighbor_skin = t.number("neighbor_skin", r.neighbor_skin, Range{0.0, 1.0});
   r.dt_initial = t.number("dt_initial", r.dt_initial, kNonNegative);

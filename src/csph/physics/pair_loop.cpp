@@ -14,7 +14,8 @@ inline double minmod(double a, double b) {
 }
 
 template <class Kernel, bool Reconstruct, bool Correct, class Solver>
-PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws, Solver solve) {
+PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws, Solver solve,
+                     bool mean_continuity) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
   const auto v = ps[F::velocity];
@@ -90,11 +91,17 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
         }
         const double wi = Correct ? dot(vstar_i, G) : ul - st.u;
         const double wj = Correct ? dot(vstar_j, G) : st.u - ur;
+        // Continuity (E47): the Riemann u* (E30, E37) or the pair-mean velocity, v* -> (v_i + v_j)/2.
+        double ci = wi, cj = wj;
+        if (mean_continuity) {
+          ci = Correct ? 0.5 * dot(vi - v[j], G) : 0.5 * (ul - ur);
+          cj = ci;
+        }
         const double mj = m[j];
         bi[0] -= mj * fp * G.x;
         bi[1] -= mj * fp * G.y;
         bi[2] -= mj * fp * G.z;
-        bi[3] += mj * wi * f * rhoi * rhoi;
+        bi[3] += mj * ci * f * rhoi * rhoi;
         bi[4] += mj * fp * wi;
         bi[5] = std::max(bi[5], vsig);
         if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
@@ -102,7 +109,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
           bj[0] += mi * fp * G.x;
           bj[1] += mi * fp * G.y;
           bj[2] += mi * fp * G.z;
-          bj[3] += mi * wj * f * rho[j] * rho[j];
+          bj[3] += mi * cj * f * rho[j] * rho[j];
           bj[4] += mi * fp * wj;
           bj[5] = std::max(bj[5], vsig);
         }
@@ -139,10 +146,10 @@ PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptio
   if (opt.solver == contact::SolverKind::acoustic)
     return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
       return contact::acoustic(l, r);
-    });
+    }, opt.mean_continuity);
   return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
     return contact::dukowicz(l, r);
-  });
+  }, opt.mean_continuity);
 }
 
 template <class Kernel>

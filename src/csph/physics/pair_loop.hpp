@@ -21,6 +21,7 @@ struct PairOptions {
   contact::SolverKind solver = contact::SolverKind::dukowicz;
   bool reconstruct = false;  // needs pressure_gradient and strain_rate (physics/gradients.hpp)
   bool correct = false;      // kernel-gradient correction, needs kernel_correction (gradients.hpp)
+  bool mean_continuity = false;  // continuity with the pair-mean velocity instead of u* (E47)
 };
 
 struct PairStats {

@@ -20,6 +20,7 @@ Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
                                                      : contact::SolverKind::dukowicz;
   pair_opt_.reconstruct = cfg_.run.reconstruction == "muscl";
   pair_opt_.correct = cfg_.run.kernel_correction;
+  pair_opt_.mean_continuity = cfg_.run.continuity == "mean";
   int_opt_ = {cfg_.run.cfl, cfg_.run.h_factor, cfg_.run.dt_max, cfg_.run.dt_growth,
               cfg_.run.density_change};
   ph_nb_ = timer_.phase("neighbours");

@@ -1,0 +1,151 @@
+// Tests of the continuity variant (E47) and of the compatible energy update (E45-E46).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "csph/integrate/integrator.hpp"
+#include "csph/physics/gradients.hpp"
+#include "csph/physics/pair_loop.hpp"
+
+using namespace csph;
+
+namespace {
+// Random particles in the unit cube with two "materials" (an impedance contrast).
+void random_state(ParticleStore& ps, std::size_t n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> U(0, 1), V(-1, 1);
+  ps.resize_owned(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool heavy = i % 3 == 0;
+    ps[F::position][i] = {U(g), U(g), U(g)};
+    ps[F::velocity][i] = {V(g), V(g), V(g)};
+    ps[F::mass][i] = heavy ? 11.0 : 1.2;
+    ps[F::density][i] = (heavy ? 11.0 : 1.2) * (1 + 0.2 * V(g));
+    ps[F::specific_energy][i] = 3 + V(g);
+    ps[F::pressure][i] = 5 + 4 * V(g);
+    ps[F::sound_speed][i] = heavy ? 2.5 : 3.5 + V(g);
+    ps[F::hugoniot_slope][i] = heavy ? 1.3 : 1.5;
+    ps[F::pressure_floor][i] = -1e300;
+    ps[F::smoothing_length][i] = 0.08 * (1 + 0.3 * U(g));
+  }
+}
+
+struct PairSetup {
+  ParticleStore ps;
+  NeighborList nl;
+  PairWorkspace ws;
+  explicit PairSetup(unsigned seed) {
+    random_state(ps, 1500, seed);
+    std::vector<double> r(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
+    build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  }
+  void rates(bool mean, bool correct) {
+    if (correct) compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
+    PairOptions opt;
+    opt.correct = correct;
+    opt.mean_continuity = mean;
+    compute_pair_rates(ps, nl, opt, ws);
+  }
+  // Total volume rate sum_i (m_i/rho_i^2) drho_i/dt.
+  double volume_rate() const {
+    double s = 0;
+    for (std::size_t i = 0; i < ps.n_owned(); ++i)
+      s += ps[F::mass][i] / (ps[F::density][i] * ps[F::density][i]) * ps[F::density_rate][i];
+    return s;
+  }
+};
+}  // namespace
+
+// The contact velocity only redistributes the volume change between the two particles of a pair:
+// the total volume rate is the same with u* (E30/E37) and with the pair mean (E47), while the
+// particles' own rates differ. Momentum and energy rates do not depend on the choice.
+TEST(Hydro, MeanContinuityKeepsTotalVolumeRateAndForces) {
+  for (bool correct : {false, true}) {
+    PairSetup a(3), b(3);
+    a.rates(false, correct);
+    b.rates(true, correct);
+    const double va = a.volume_rate(), vb = b.volume_rate();
+    EXPECT_NEAR(va, vb, 1e-12 * (std::abs(va) + 1.0)) << "correct " << correct;
+    double diff = 0, scale = 0;
+    for (std::size_t i = 0; i < a.ps.n_owned(); ++i) {
+      diff += std::abs(a.ps[F::density_rate][i] - b.ps[F::density_rate][i]);
+      scale += std::abs(a.ps[F::density_rate][i]);
+      EXPECT_EQ(a.ps[F::energy_rate][i], b.ps[F::energy_rate][i]);
+      EXPECT_EQ(a.ps[F::acceleration][i].x, b.ps[F::acceleration][i].x);
+    }
+    EXPECT_GT(diff, 1e-3 * scale) << "the per-particle rates must differ (pressure terms in u*)";
+  }
+}
+
+// On an anisotropic lattice with a linear velocity field the corrected mean continuity is exact,
+// as the corrected Riemann continuity is (test_pair_loop.cpp).
+TEST(Hydro, CorrectedMeanContinuityIsExactOnAnisotropicLattice) {
+  ParticleStore ps;
+  const int nx = 24, n = 8;
+  const double dx = 0.04, dy = 0.1, alpha = 0.01;
+  ps.resize_owned(static_cast<std::size_t>(nx * n * n));
+  std::size_t i = 0;
+  for (int a = 0; a < nx; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c, ++i) {
+        const Vec3 x{a * dx, b * dy, c * dy};
+        ps[F::position][i] = x;
+        ps[F::velocity][i] = Vec3{alpha * x.x, 0.5 * alpha * x.y, 0.0};
+        ps[F::mass][i] = dx * dy * dy;
+        ps[F::density][i] = 1.0;
+        ps[F::pressure][i] = 2.0;
+        ps[F::sound_speed][i] = 1.0;
+        ps[F::hugoniot_slope][i] = 1.2;
+        ps[F::pressure_floor][i] = 0.0;
+        ps[F::smoothing_length][i] = 1.2 * std::cbrt(dx * dy * dy);
+      }
+  std::vector<double> r(ps.size(), ps[F::smoothing_length][0]);
+  NeighborList nl;
+  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  PairWorkspace ws;
+  compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
+  PairOptions opt;
+  opt.correct = true;
+  opt.mean_continuity = true;
+  compute_pair_rates(ps, nl, opt, ws);
+  const std::size_t mid = static_cast<std::size_t>((12 * n + 4) * n + 4);
+  EXPECT_NEAR(ps[F::density_rate][mid], -1.5 * alpha, 1e-9);
+}
+
+// E45-E46: a few KDK-PEC steps of the pair loop on random particles (no boundaries) keep the
+// total kinetic + internal energy to round-off although the rates change from step to step.
+TEST(Hydro, CompatibleEnergyUpdateConservesTotalEnergy) {
+  PairSetup s(7);
+  auto& ps = s.ps;
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) ps[F::velocity][i] = 0.3 * ps[F::velocity][i];
+  auto total = [&]() {
+    double E = 0;
+    for (std::size_t i = 0; i < ps.n_owned(); ++i)
+      E += ps[F::mass][i] * (0.5 * norm2(ps[F::velocity][i]) + ps[F::specific_energy][i]);
+    return E;
+  };
+  auto eos = [&]() {  // ideal gas gamma = 1.4 on the predicted state
+    for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+      ps[F::pressure][i] = 0.4 * ps[F::density][i] * ps[F::specific_energy][i];
+      ps[F::sound_speed][i] = std::sqrt(1.4 * ps[F::pressure][i] / ps[F::density][i]);
+      ps[F::hugoniot_slope][i] = 1.2;
+    }
+  };
+  IntegratorOptions io;  // h follows rho; the list stays fixed (conservation holds on any list)
+  eos();
+  s.rates(false, true);
+  const double E0 = total();
+  const double dt = 2e-4;
+  double max_heating = 0;
+  for (int step = 0; step < 5; ++step) {
+    kick_drift_predict(ps, dt, io);
+    eos();
+    s.rates(false, true);
+    correct(ps, dt, io);
+    for (std::size_t i = 0; i < ps.n_owned(); ++i)
+      max_heating = std::max(max_heating, std::abs(ps[F::energy_rate][i]) * dt);
+  }
+  EXPECT_GT(max_heating, 1e-6);  // the state does change
+  EXPECT_NEAR(total(), E0, 1e-13 * E0);
+}
