@@ -235,7 +235,9 @@ void Simulation::check_state() const {
   const auto e = ps_[F::specific_energy];
   const auto p = ps_[F::pressure];
   const auto mat = ps_[F::material];
-  // An ideal gas has e >= 0 (p = (gamma - 1) rho e); a negative energy is a failure of the step.
+  // An ideal gas has e >= 0 (p = (gamma - 1) rho e); a negative energy beyond round-off (relative
+  // to the specific kinetic energy and c^2: a cold gas in motion rounds to -1e-24) is a failure.
+  const auto c = ps_[F::sound_speed];
   std::vector<char> e_nonneg(materials_.size());
   for (std::size_t k = 0; k < materials_.size(); ++k)
     e_nonneg[k] = materials_[k]->def().eos == "ideal_gas" ? 1 : 0;
@@ -244,7 +246,8 @@ void Simulation::check_state() const {
   for (std::size_t i = 0; i < ps_.n_owned(); ++i) {
     const bool ok = rho[i] > 0 && std::isfinite(rho[i]) && std::isfinite(e[i]) &&
                     std::isfinite(p[i]) && std::isfinite(norm2(v[i])) && std::isfinite(norm2(x[i])) &&
-                    !(e[i] < 0 && e_nonneg[static_cast<std::size_t>(mat[i])]);
+                    !(e_nonneg[static_cast<std::size_t>(mat[i])] &&
+                      e[i] < -1e-12 * (0.5 * norm2(v[i]) + c[i] * c[i]));
     if (!ok) bad = std::min(bad, i);
   }
   if (bad == ps_.n_owned()) return;
