@@ -91,7 +91,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, PairWorkspace& w
         }
         const double wi = Correct ? dot(vstar_i, G) : ul - st.u;
         const double wj = Correct ? dot(vstar_j, G) : st.u - ur;
-        // Continuity (E47): the Riemann u* (E30, E37) or the pair-mean velocity, v* -> (v_i + v_j)/2.
+        // Continuity (E47): the Riemann u* (E30, E37) or the pair mean, v* -> (v_i + v_j)/2.
         double ci = wi, cj = wj;
         if (mean_continuity) {
           ci = Correct ? 0.5 * dot(vi - v[j], G) : 0.5 * (ul - ur);
@@ -144,12 +144,14 @@ template <class Kernel, bool Reconstruct, bool Correct>
 PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                       PairWorkspace& ws) {
   if (opt.solver == contact::SolverKind::acoustic)
-    return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
-      return contact::acoustic(l, r);
-    }, opt.mean_continuity);
-  return pair_rates<Kernel, Reconstruct, Correct>(ps, nl, ws, [](const contact::Side& l, const contact::Side& r) {
-    return contact::dukowicz(l, r);
-  }, opt.mean_continuity);
+    return pair_rates<Kernel, Reconstruct, Correct>(
+        ps, nl, ws,
+        [](const contact::Side& l, const contact::Side& r) { return contact::acoustic(l, r); },
+        opt.mean_continuity);
+  return pair_rates<Kernel, Reconstruct, Correct>(
+      ps, nl, ws,
+      [](const contact::Side& l, const contact::Side& r) { return contact::dukowicz(l, r); },
+      opt.mean_continuity);
 }
 
 template <class Kernel>
