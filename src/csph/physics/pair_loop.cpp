@@ -25,8 +25,8 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
                        const Vec3& vj, double rhoi, double rhoj, double mi, double mj,
                        const SymTensor3& Si, const SymTensor3& Sj, const SymTensor3& Di,
                        const SymTensor3& Dj, const Vec3& wi, const Vec3& wj, double Gi,
-                       double Gj, const SymTensor3& Ki, const SymTensor3& Kj, double* bi,
-                       std::vector<double>& b) {
+                       double Gj, const SymTensor3& Ki, const SymTensor3& Kj, bool mean_continuity,
+                       double* bi, std::vector<double>& b) {
   using contact::tangential;
   // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). Spin
   // is not copied to ghosts (an axial vector flips under a mirror), so a ghost partner uses w_i.
@@ -46,7 +46,8 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
     const Vec3 Gt = tangential(G, e);
     T = (-pstar) * G + dot(e, G) * ss.t + dot(ss.t, G) * e + tangential(Sm.dot(Gt), e);
   }
-  const double wdi = dot(vi - vstar, G), wdj = dot(vstar - vj, G);
+  double wdi = dot(vi - vstar, G), wdj = dot(vstar - vj, G);
+  if (mean_continuity) wdi = wdj = 0.5 * dot(vi - vj, G);  // E47, as for a fluid pair
   const double ei = dot(vstar - vi, T), ej = dot(vj - vstar, T);
   bi[0] += mj * f * T.x;
   bi[1] += mj * f * T.y;
@@ -146,7 +147,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
           if (solid) {
             solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi,
                                 m[j], S[i], S[j], sr[i], sr[j], sp[i], sp[j],
-                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], bi, b);
+                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], opt.mean_continuity, bi, b);
             continue;
           }
         }
@@ -163,11 +164,17 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         }
         const double wi = Correct ? dot(vstar_i, G) : ul - st.u;
         const double wj = Correct ? dot(vstar_j, G) : st.u - ur;
+        // Continuity (E47): the Riemann u* (E30, E37) or the pair mean, v* -> (v_i + v_j)/2.
+        double ci = wi, cj = wj;
+        if (opt.mean_continuity) {
+          ci = Correct ? 0.5 * dot(vi - v[j], G) : 0.5 * (ul - ur);
+          cj = ci;
+        }
         const double mj = m[j];
         bi[0] -= mj * fp * G.x;
         bi[1] -= mj * fp * G.y;
         bi[2] -= mj * fp * G.z;
-        bi[3] += mj * wi * f * rhoi * rhoi;
+        bi[3] += mj * ci * f * rhoi * rhoi;
         bi[4] += mj * fp * wi;
         bi[5] = std::max(bi[5], vsig);
         if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
@@ -175,7 +182,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
           bj[0] += mi * fp * G.x;
           bj[1] += mi * fp * G.y;
           bj[2] += mi * fp * G.z;
-          bj[3] += mi * wj * f * rho[j] * rho[j];
+          bj[3] += mi * cj * f * rho[j] * rho[j];
           bj[4] += mi * fp * wj;
           bj[5] = std::max(bj[5], vsig);
         }
@@ -210,12 +217,12 @@ template <class Kernel, bool Reconstruct, bool Correct, bool Solid>
 PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                       PairWorkspace& ws) {
   if (opt.solver == contact::SolverKind::acoustic)
-    return pair_rates<Kernel, Reconstruct, Correct, Solid>(ps, nl, opt, ws, [](const contact::Side& l, const contact::Side& r) {
-      return contact::acoustic(l, r);
-    });
-  return pair_rates<Kernel, Reconstruct, Correct, Solid>(ps, nl, opt, ws, [](const contact::Side& l, const contact::Side& r) {
-    return contact::dukowicz(l, r);
-  });
+    return pair_rates<Kernel, Reconstruct, Correct, Solid>(
+        ps, nl, opt, ws,
+        [](const contact::Side& l, const contact::Side& r) { return contact::acoustic(l, r); });
+  return pair_rates<Kernel, Reconstruct, Correct, Solid>(
+      ps, nl, opt, ws,
+      [](const contact::Side& l, const contact::Side& r) { return contact::dukowicz(l, r); });
 }
 
 // Solids take their own instantiation: a run without strength runs the fluid loop unchanged.

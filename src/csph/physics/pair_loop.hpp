@@ -25,6 +25,7 @@ struct PairOptions {
   // Shear modulus per material id (GPa; 0 = no strength). A pair with G > 0 on a side takes the
   // solid branch (E54-E57): needs deviatoric_stress, strain_rate and spin (gradients.hpp).
   std::vector<double> shear_modulus;
+  bool mean_continuity = false;  // continuity with the pair-mean velocity instead of u* (E47)
 };
 
 struct PairStats {

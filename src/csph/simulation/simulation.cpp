@@ -20,6 +20,7 @@ Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
                                                      : contact::SolverKind::dukowicz;
   pair_opt_.reconstruct = cfg_.run.reconstruction == "muscl";
   pair_opt_.correct = cfg_.run.kernel_correction;
+  pair_opt_.mean_continuity = cfg_.run.continuity == "mean";
   int_opt_ = {cfg_.run.cfl, cfg_.run.h_factor, cfg_.run.dt_max, cfg_.run.dt_growth,
               cfg_.run.density_change};
   ph_nb_ = timer_.phase("neighbours");
@@ -192,6 +193,17 @@ void Simulation::rebuild() {
     });
     ps_.permute_owned(perm);
   }
+  build_list();
+  auto xb = ps_[F::position_build];
+  auto hb = ps_[F::smoothing_length_build];
+  const auto x = ps_[F::position];
+  const auto hh = ps_[F::smoothing_length];
+  for (std::size_t i = 0; i < n; ++i) xb[i] = x[i], hb[i] = hh[i];
+}
+
+// Material ranges, ghosts and the neighbour list for the owned particles in their present order.
+void Simulation::build_list() {
+  const std::size_t n = ps_.n_owned();
   ranges_.assign(materials_.size(), {0, 0});
   {
     const auto mat = ps_[F::material];
@@ -215,10 +227,29 @@ void Simulation::rebuild() {
   std::vector<double> radius(ps_.size());
   for (std::size_t i = 0; i < ps_.size(); ++i) radius[i] = (1.0 + cfg_.run.neighbor_skin) * hh[i];
   build_neighbor_list(ps_[F::position], radius, n, nl_);
+}
+
+// After a restart: the list of the last rebuild, rebuilt from the stored build positions and
+// smoothing lengths (the particles are in the order of that rebuild), so that the continuation
+// sees the same ghosts and pairs as the uninterrupted run and needs no forced rebuild. Returns
+// false (nothing done) if the checkpoint held no build state (h_build = 0).
+bool Simulation::restore_list() {
+  const std::size_t n = ps_.n_owned();
+  auto x = ps_[F::position];
+  auto h = ps_[F::smoothing_length];
   auto xb = ps_[F::position_build];
   auto hb = ps_[F::smoothing_length_build];
-  const auto x = ps_[F::position];
-  for (std::size_t i = 0; i < n; ++i) xb[i] = x[i], hb[i] = hh[i];
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(hb[i] > 0)) return false;
+  for (std::size_t i = 0; i < n; ++i) std::swap(x[i], xb[i]), std::swap(h[i], hb[i]);
+  ps_.resize_ghosts(0);
+  build_list();
+  x = ps_[F::position];  // the store may have grown by the ghosts
+  h = ps_[F::smoothing_length];
+  xb = ps_[F::position_build];
+  hb = ps_[F::smoothing_length_build];
+  for (std::size_t i = 0; i < n; ++i) std::swap(x[i], xb[i]), std::swap(h[i], hb[i]);
+  return true;
 }
 
 void Simulation::check_state() const {
@@ -227,11 +258,20 @@ void Simulation::check_state() const {
   const auto rho = ps_[F::density];
   const auto e = ps_[F::specific_energy];
   const auto p = ps_[F::pressure];
+  const auto mat = ps_[F::material];
+  // An ideal gas has e >= 0 (p = (gamma - 1) rho e); a negative energy beyond round-off (relative
+  // to the specific kinetic energy and c^2: a cold gas in motion rounds to -1e-24) is a failure.
+  const auto c = ps_[F::sound_speed];
+  std::vector<char> e_nonneg(materials_.size());
+  for (std::size_t k = 0; k < materials_.size(); ++k)
+    e_nonneg[k] = materials_[k]->def().eos == "ideal_gas" ? 1 : 0;
   std::size_t bad = ps_.n_owned();
 #pragma omp parallel for reduction(min : bad) schedule(static)
   for (std::size_t i = 0; i < ps_.n_owned(); ++i) {
     const bool ok = rho[i] > 0 && std::isfinite(rho[i]) && std::isfinite(e[i]) &&
-                    std::isfinite(p[i]) && std::isfinite(norm2(v[i])) && std::isfinite(norm2(x[i]));
+                    std::isfinite(p[i]) && std::isfinite(norm2(v[i])) && std::isfinite(norm2(x[i])) &&
+                    !(e_nonneg[static_cast<std::size_t>(mat[i])] &&
+                      e[i] < -1e-12 * (0.5 * norm2(v[i]) + c[i] * c[i]));
     if (!ok) bad = std::min(bad, i);
   }
   if (bad == ps_.n_owned()) return;
