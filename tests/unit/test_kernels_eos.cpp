@@ -73,6 +73,7 @@ TEST(Eos, MieGruneisenHugoniotMatchesUsUp) {
 
 TEST(Eos, EnergyFromPressureInvertsPressure) {
   for (const auto& set : material_library()) {
+    if (set.eos == "b4c_polynomial") continue;  // p(rho) only: no energy term to invert
     Material m(resolve_material("m", set.name, "", {}, "test"));
     const double rho = 1.1 * m.rho0();
     const double e = m.eos().energy_from_pressure(rho, 3.0);

@@ -2,18 +2,61 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
+#include "csph/core/require.hpp"
+
 namespace csph {
+
+std::vector<std::int64_t> interface_layer(const ProbeDef& d, const ParticleStore& ps) {
+  const auto x = ps[F::position];
+  const auto id = ps[F::id];
+  const auto mat = ps[F::material];
+  const auto m = ps[F::mass];
+  const auto rho = ps[F::density];
+  const Vec3 n = d.normal;
+  auto lateral_ok = [&](const Vec3& r, double dn) {
+    return norm2(r - dn * n) <= d.radius * d.radius;
+  };
+  double dmin = std::numeric_limits<double>::infinity(), dx = 0;
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    if (mat[i] != d.material) continue;
+    const Vec3 r = x[i] - d.position;
+    const double dn = dot(r, n);
+    if (dn >= 0 && dn < dmin && lateral_ok(r, dn)) dmin = dn, dx = std::cbrt(m[i] / rho[i]);
+  }
+  std::vector<std::int64_t> ids;
+  if (!std::isfinite(dmin)) return ids;
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    if (mat[i] != d.material) continue;
+    const Vec3 r = x[i] - d.position;
+    const double dn = dot(r, n);
+    if (dn >= dmin - 1e-12 && dn < dmin + 0.5 * dx && lateral_ok(r, dn)) ids.push_back(id[i]);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
 
 void ProbeSet::init(std::vector<ProbeDef> defs, const ParticleStore& ps) {
   defs_ = std::move(defs);
   ids_.assign(defs_.size(), -1);
+  layer_.assign(defs_.size(), {});
   last_.assign(defs_.size(), -1e300);
   const auto x = ps[F::position];
   const auto id = ps[F::id];
   for (std::size_t p = 0; p < defs_.size(); ++p) {
+    if (defs_[p].interface) {
+      layer_[p] = interface_layer(defs_[p], ps);
+      if (layer_[p].empty())
+        throw InputError(fmt::format(
+            "probe '{}' (kind interface): no particle of its material lies on the window side "
+            "(x - position).normal >= 0 within radius",
+            defs_[p].name));
+      continue;
+    }
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < ps.n_owned(); ++i) {
       const double d = norm2(x[i] - defs_[p].position);
@@ -47,6 +90,10 @@ void ProbeSet::sample(double t, const ParticleStore& ps, std::ostream& out, bool
   std::string row = fmt::format("{:.9g}", t);
   for (std::size_t p = 0; p < defs_.size(); ++p) {
     last_[p] = t;
+    if (defs_[p].interface) {
+      row += layer_average(p, ps);
+      continue;
+    }
     std::size_t idx = ps.n_owned();
     for (std::size_t i = 0; i < ps.n_owned(); ++i)
       if (id[i] == ids_[p]) {
@@ -62,32 +109,77 @@ void ProbeSet::sample(double t, const ParticleStore& ps, std::ostream& out, bool
           row += ",nan";
           continue;
         }
-        double val = 0;
-        const void* base = ps.data(f);
-        switch (s.type) {
-          case FieldType::f64: val = static_cast<const double*>(base)[idx]; break;
-          case FieldType::vec3: val = static_cast<const Vec3*>(base)[idx][c]; break;
-          case FieldType::sym6: val = reinterpret_cast<const double*>(static_cast<const SymTensor3*>(base) + idx)[c]; break;
-          case FieldType::i64: val = static_cast<double>(static_cast<const std::int64_t*>(base)[idx]); break;
-          case FieldType::i32: val = static_cast<const std::int32_t*>(base)[idx]; break;
-        }
-        row += fmt::format(",{:.9g}", val);
+        row += fmt::format(",{:.9g}", component(ps, f, idx, c));
       }
     }
   }
   out << row << '\n';
 }
 
+double ProbeSet::component(const ParticleStore& ps, int f, std::size_t idx, int c) {
+  const void* base = ps.data(f);
+  switch (kFieldTable[f].type) {
+    case FieldType::f64:
+      return static_cast<const double*>(base)[idx];
+    case FieldType::vec3:
+      return static_cast<const Vec3*>(base)[idx][c];
+    case FieldType::sym6:
+      return reinterpret_cast<const double*>(static_cast<const SymTensor3*>(base) + idx)[c];
+    case FieldType::i64:
+      return static_cast<double>(static_cast<const std::int64_t*>(base)[idx]);
+    case FieldType::i32:
+      return static_cast<const std::int32_t*>(base)[idx];
+  }
+  return 0;
+}
+
+// Average of each field component over the particles of the layer still present.
+std::string ProbeSet::layer_average(std::size_t p, const ParticleStore& ps) const {
+  const auto id = ps[F::id];
+  const auto& layer = layer_[p];
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < ps.n_owned(); ++i)
+    if (std::binary_search(layer.begin(), layer.end(), id[i])) idx.push_back(i);
+  std::string row;
+  for (int f : defs_[p].fields) {
+    const int nc = components(kFieldTable[f].type);
+    for (int c = 0; c < nc; ++c) {
+      if (idx.empty() || !ps.enabled(f)) {
+        row += ",nan";
+        continue;
+      }
+      double sum = 0;
+      for (std::size_t i : idx) sum += component(ps, f, i, c);
+      row += fmt::format(",{:.9g}", sum / static_cast<double>(idx.size()));
+    }
+  }
+  return row;
+}
+
 std::string ProbeSet::save_state() const {
   std::ostringstream s;
   s.precision(17);
-  for (std::size_t p = 0; p < defs_.size(); ++p) s << ids_[p] << ' ' << last_[p] << ' ';
+  for (std::size_t p = 0; p < defs_.size(); ++p) {
+    s << ids_[p] << ' ' << last_[p] << ' ';
+    if (defs_[p].interface) {
+      s << layer_[p].size() << ' ';
+      for (auto i : layer_[p]) s << i << ' ';
+    }
+  }
   return s.str();
 }
 
 void ProbeSet::load_state(const std::string& str) {
   std::istringstream s(str);
-  for (std::size_t p = 0; p < defs_.size(); ++p) s >> ids_[p] >> last_[p];
+  for (std::size_t p = 0; p < defs_.size(); ++p) {
+    s >> ids_[p] >> last_[p];
+    if (defs_[p].interface) {
+      std::size_t n = 0;
+      s >> n;
+      layer_[p].assign(n, 0);
+      for (auto& i : layer_[p]) s >> i;
+    }
+  }
 }
 
 }  // namespace csph

@@ -1,6 +1,8 @@
 #pragma once
 // Probes: tracer probes follow the particle nearest to their position at t = 0 and record the
 // requested fields in DIR/probes.csv (first column time_us, one column per field component).
+// Interface probes (VISAR-like) follow the first layer of particles of one material at a planar
+// interface, chosen at t = 0, and record the average of the fields over that layer.
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -15,7 +17,17 @@ struct ProbeDef {
   Vec3 position{};
   std::vector<int> fields;  // field-table indices
   double every = 0;
+  // Interface probes (kind "interface"): material id >= 0, layer = particles of that material
+  // with (x - position).n within layer_fraction * spacing of the smallest such distance >= 0,
+  // and lateral distance from position <= radius.
+  bool interface = false;
+  int material = -1;
+  Vec3 normal{1, 0, 0};
+  double radius = 1e300;
 };
+
+// Ids of the interface layer of `d` in `ps` (sorted); empty if no particle qualifies.
+std::vector<std::int64_t> interface_layer(const ProbeDef& d, const ParticleStore& ps);
 
 class ProbeSet {
  public:
@@ -30,8 +42,11 @@ class ProbeSet {
   void load_state(const std::string& s);
 
  private:
+  static double component(const ParticleStore& ps, int f, std::size_t idx, int c);
+  std::string layer_average(std::size_t p, const ParticleStore& ps) const;
   std::vector<ProbeDef> defs_;
   std::vector<std::int64_t> ids_;
+  std::vector<std::vector<std::int64_t>> layer_;  // interface probes: the layer's ids (sorted)
   std::vector<double> last_;
 };
 

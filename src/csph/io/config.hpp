@@ -44,9 +44,14 @@ struct OutputSpec {
 struct ProbeSpec {
   std::string name;              // column prefix in probes.csv (default probe<N>)
   std::string kind = "tracer";   // "tracer": follows the particle nearest to position at t = 0
+                                 // "interface": averages the first layer of `material` at the
+                                 // plane through position with normal `normal` (VISAR-like)
   Vec3 position{};
   std::vector<std::string> fields = {"velocity", "pressure"};
   double every = 0;              // us between samples, 0: every step
+  std::string material;          // interface: the window material
+  Vec3 normal{1, 0, 0};          // interface: unit normal pointing into the window material
+  double radius = 1e300;         // interface: lateral radius of the averaged patch, mm
 };
 
 struct MaterialSpec {

@@ -125,6 +125,11 @@ std::string emit_resolved(const SimulationConfig& c) {
     for (const auto& s : p.fields) f += (f.empty() ? "" : ", ") + toml_quote(s);
     kv(o, "fields", "[" + f + "]");
     kv(o, "every", num(p.every), "us, 0: every step");
+    if (p.kind == "interface") {
+      kv(o, "material", toml_quote(p.material));
+      kv(o, "normal", toml_vec3(p.normal));
+      kv(o, "radius", num(p.radius), "mm");
+    }
   }
   return o;
 }

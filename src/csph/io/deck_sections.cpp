@@ -235,8 +235,11 @@ void read_probes(const Table& root, SimulationConfig& c) {
   for (const auto& f : kFieldTable)
     if (f.output) outputs.emplace_back(f.name);
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const Table b(root.file(), *list[i], fmt::format("probes.{}", i),
-                  {"name", "kind", "position", "fields", "every"});
+    const Table pre(root.file(), *list[i], fmt::format("probes.{}", i), keys_of(*list[i]));
+    const std::string kind = pre.choice("kind", std::string("tracer"), {"tracer", "interface"});
+    std::vector<std::string> keys = {"name", "kind", "position", "fields", "every"};
+    if (kind == "interface") keys.insert(keys.end(), {"material", "normal", "radius"});
+    const Table b(root.file(), *list[i], fmt::format("probes.{}", i), keys);
     ProbeSpec s;
     s.name = b.string("name", fmt::format("probe{}", i));
     if (!is_bare_key(s.name)) b.fail_at("name", "must be a non-empty name of [A-Za-z0-9_-]");
@@ -245,8 +248,19 @@ void read_probes(const Table& root, SimulationConfig& c) {
         if (b.has("name")) b.fail_at("name", fmt::format("probe name '{}' is used twice", s.name));
         b.fail_here(fmt::format("the default name '{}' is taken: give a name", s.name));
       }
-    s.kind = b.choice("kind", s.kind, {"tracer"});
+    s.kind = kind;
     s.position = b.vec3("position");
+    if (kind == "interface") {
+      const auto mat = b.maybe_string("material");
+      if (!mat) b.fail_missing("material", "string (the window material of the interface)");
+      std::vector<std::string> names;
+      for (const auto& m : c.materials) names.push_back(m.def.name);
+      if (c.material_id(*mat) < 0)
+        b.fail_at("material", fmt::format("unknown material '{}'{}", *mat, did_you_mean(*mat, names)));
+      s.material = *mat;
+      s.normal = unit_vector(b, "normal", b.vec3("normal", s.normal));
+      s.radius = b.number("radius", s.radius, kPositive);
+    }
     if (auto f = b.strings("fields")) s.fields = *f;
     if (s.fields.empty()) b.fail_at("fields", "give at least one field");
     for (std::size_t j = 0; j < s.fields.size(); ++j) {

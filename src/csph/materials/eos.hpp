@@ -28,6 +28,8 @@ class EosModel {
   // Specific energy for a given density and pressure (initial conditions).
   virtual double energy_from_pressure(double rho, double p) const = 0;
   virtual bool has_temperature() const { return false; }
+  // On-demand fields the model reads (field-table indices), e.g. history fields.
+  virtual std::vector<int> required_fields() const { return {}; }
   // Update p, c, s (and T) for owned particles [b, e). Default loops eval().
   virtual void update(ParticleStore& ps, std::size_t b, std::size_t e) const;
 };
@@ -38,6 +40,8 @@ struct EosEntry {
   std::string reference;  // paper / equation numbers
   std::vector<ParamSpec> params;
   std::unique_ptr<EosModel> (*make)(const ParamSet&);
+  // Cross-parameter checks after the ranges: "" or a message naming the key (optional).
+  std::string (*validate)(const ParamSet&) = nullptr;
 };
 
 // The EOS registry: deck name -> constructor. The model tests sweep this list.

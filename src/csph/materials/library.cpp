@@ -6,8 +6,8 @@ namespace csph {
 
 const std::vector<LibrarySet>& material_library() {
   static const std::vector<LibrarySet> lib = {
-      {"pb_shell_paper", "lead, Mie-Grueneisen", "mie_gruneisen",
-       {{"rho0", 11.35}, {"c0", 2.58}, {"s", 1.26}, {"gamma0", 1.7}},
+      {"pb_shell_paper", "lead, Mie-Grueneisen, tensile failure at 1 GPa (Sec. IV D)", "mie_gruneisen",
+       {{"rho0", 11.35}, {"c0", 2.58}, {"s", 1.26}, {"gamma0", 1.7}, {"cavitation_pressure", 1.0}},
        "shell-paper Table III [reference paper]"},
       {"pmma_shell_paper", "plexiglass, Mie-Grueneisen", "mie_gruneisen",
        {{"rho0", 1.19}, {"c0", 3.5}, {"s", 1.15}, {"gamma0", 0.97}},
@@ -27,6 +27,17 @@ const std::vector<LibrarySet>& material_library() {
       {"pmma_lasl", "PMMA, Mie-Grueneisen", "mie_gruneisen",
        {{"rho0", 1.186}, {"c0", 2.598}, {"s", 1.516}, {"gamma0", 0.97}, {"gruneisen_q", 1.0}},
        "Marsh, LASL Shock Hugoniot Data 1980 [unconfirmed]"},
+      // Boron carbide: JH-2 B4C base (rho0, K1-K3, T = T_i) with the shell paper's Table I strength
+      // columns (a), (b), (c) (strength keys: B4C strength model, docs/strength.md).
+      {"b4c_hard", "boron carbide, Table I(a) 'hard' (Vogler)", "b4c_polynomial",
+       {{"rho0", 2.51}, {"K1", 233.0}, {"K2", -593.0}, {"K3", 2800.0}, {"T_i", 0.26}, {"T_f", 0.0}},
+       "shell-paper Table I(a) [reference paper]; JH-2 B4C, Radioss /MAT/LAW79 [checked]"},
+      {"b4c_soft", "boron carbide, Table I(b) 'soft' (Grady)", "b4c_polynomial",
+       {{"rho0", 2.51}, {"K1", 233.0}, {"K2", -593.0}, {"K3", 2800.0}, {"T_i", 0.26}, {"T_f", 0.0}},
+       "shell-paper Table I(b) [reference paper]; JH-2 B4C, Radioss /MAT/LAW79 [checked]"},
+      {"b4c_adjusted", "boron carbide, Table I(c) adjusted (the paper's final set)", "b4c_polynomial",
+       {{"rho0", 2.51}, {"K1", 233.0}, {"K2", -593.0}, {"K3", 2800.0}, {"T_i", 0.26}, {"T_f", 0.0}},
+       "shell-paper Table I(c) [reference paper]; JH-2 B4C, Radioss /MAT/LAW79 [checked]"},
       {"ideal_gas_1.4", "diatomic ideal gas, gamma = 1.4, rho0 = 1", "ideal_gas",
        {{"rho0", 1.0}, {"gamma", 1.4}},
        "verification gas (Sod, Sedov)"},

@@ -11,17 +11,34 @@ Material::Material(MaterialDef def) : def_(std::move(def)) {
   const EosEntry* e = find_eos(def_.eos);
   CSPH_REQUIRE(e != nullptr, "unknown EOS " + def_.eos);
   eos_ = e->make(def_.params);
+  p_cav_ = def_.params.get_or("cavitation_pressure", 0.0);
 }
 
 std::vector<int> Material::required_fields() const {
-  std::vector<int> f;
+  std::vector<int> f = eos_->required_fields();
   if (eos_->has_temperature()) f.push_back(F::temperature.index);
+  if (p_cav_ > 0) f.push_back(F::tensile_failed.index);
   return f;
+}
+
+void Material::update(ParticleStore& ps, std::size_t b, std::size_t e) const {
+  eos_->update(ps, b, e);
+  if (p_cav_ > 0) apply_tensile_failure_range(p_cav_, ps, b, e);
+}
+
+const std::vector<ParamSpec>& common_param_specs() {
+  static const std::vector<ParamSpec> specs = {
+      {"cavitation_pressure", "GPa",
+       "tensile failure: fails once p < -cavitation_pressure, then carries no tension "
+       "(0: off; lead 1 GPa, shell-paper Sec. IV D)",
+       0.0, 0.0, 1e4, false}};
+  return specs;
 }
 
 std::vector<ParamSpec> material_param_specs(const std::string& eos) {
   std::vector<ParamSpec> specs;
   if (const EosEntry* e = find_eos(eos)) specs = e->params;
+  for (const auto& s : common_param_specs()) specs.push_back(s);
   return specs;
 }
 
@@ -54,6 +71,9 @@ MaterialDef resolve_material(const std::string& name, const std::string& library
   }
   if (d.source.empty()) d.source = "deck";
   resolve_params(specs, d.params, context);
+  if (e->validate)
+    if (const std::string why = e->validate(d.params); !why.empty())
+      throw InputError(fmt::format("{}: {}", context, why));
   return d;
 }
 

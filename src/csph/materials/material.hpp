@@ -28,13 +28,24 @@ class Material {
   double rho0() const { return eos_->reference_density(); }
   // On-demand fields this material needs (field-table indices).
   std::vector<int> required_fields() const;
-  // Point-wise state update for owned particles [b, e) (p, c, s, T).
-  void update(ParticleStore& ps, std::size_t b, std::size_t e) const { eos_->update(ps, b, e); }
+  // Point-wise state update for owned particles [b, e) (p, c, s, T), then tensile failure (E63)
+  // if the material has a cavitation_pressure.
+  void update(ParticleStore& ps, std::size_t b, std::size_t e) const;
+  double cavitation_pressure() const { return p_cav_; }  // GPa, 0: no tensile failure
 
  private:
   MaterialDef def_;
   std::unique_ptr<EosModel> eos_;
+  double p_cav_ = 0;
 };
+
+// Parameters every material accepts whatever its EOS (cavitation_pressure, E63).
+const std::vector<ParamSpec>& common_param_specs();
+
+// Tensile failure (E63, damage/tensile.hpp) over owned particles [b, e) after the EOS update:
+// marks tensile_failed, sets p_floor = -p_cav (intact) or 0 (failed), zeroes p (and S) of a
+// failed particle in tension.
+void apply_tensile_failure_range(double p_cav, ParticleStore& ps, std::size_t b, std::size_t e);
 
 // Builds a MaterialDef from a library name and/or explicit model names and parameter overrides;
 // throws InputError naming `context` (e.g. "deck.toml:12 [materials.lead]") on bad input.

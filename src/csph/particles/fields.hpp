@@ -59,6 +59,8 @@ inline constexpr FieldSpec table[] = {
   {"equivalent_stress",   "GPa",    f64,  derived, on_demand, false, true,  false, "von Mises equivalent stress sqrt(3/2 S:S)"},
   {"plastic_strain",      "1",      f64,  evolved, on_demand, false, true,  false, "equivalent plastic strain"},
   {"damage",              "1",      f64,  evolved, on_demand, true,  true,  false, "damage D in [0, 1]"},
+  {"bulking_pressure",    "GPa",    f64,  evolved, on_demand, false, true,  false, "JH-2 bulking pressure dP >= 0 (B4C, E61)"},
+  {"tensile_failed",      "1",      i32,  evolved, on_demand, false, true,  false, "1 once failed in tension (cavitation, spall): no tension after (E63)"},
   {"reaction_progress",   "1",      f64,  evolved, on_demand, true,  true,  false, "explosive product mass fraction lambda in [0, 1]"},
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
@@ -128,6 +130,8 @@ inline constexpr auto deviatoric_stress = field<SymTensor3>("deviatoric_stress")
 inline constexpr auto equivalent_stress = field<double>("equivalent_stress");
 inline constexpr auto plastic_strain = field<double>("plastic_strain");
 inline constexpr auto damage = field<double>("damage");
+inline constexpr auto bulking_pressure = field<double>("bulking_pressure");
+inline constexpr auto tensile_failed = field<std::int32_t>("tensile_failed");
 inline constexpr auto reaction_progress = field<double>("reaction_progress");
 inline constexpr auto acceleration = field<Vec3>("acceleration");
 inline constexpr auto density_rate = field<double>("density_rate");

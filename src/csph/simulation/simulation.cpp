@@ -64,6 +64,9 @@ void Simulation::init_probes() {
   for (const auto& p : cfg_.probes) {
     ProbeDef d{p.name, p.position, {}, p.every};
     for (const auto& f : p.fields) d.fields.push_back(find_field(f));
+    if (p.kind == "interface")
+      d.interface = true, d.material = cfg_.material_id(p.material), d.normal = p.normal,
+      d.radius = p.radius;
     defs.push_back(std::move(d));
   }
   probes_.init(std::move(defs), ps_);

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "csph/materials/eos.hpp"
+#include "csph/materials/eos/b4c_polynomial.hpp"
 #include "csph/materials/eos/ideal_gas.hpp"
 #include "csph/materials/eos/mie_gruneisen.hpp"
 
@@ -68,6 +69,21 @@ const std::vector<EosEntry>& eos_registry() {
         {"tension_limit", "GPa", "largest tension a contact carries (default: unlimited)", 1e300,
          0.0, 1e300, false}},
        &make_mie_gruneisen},
+      {"b4c_polynomial",
+       "boron carbide: JH-2 polynomial EOS with bulking pressure and damage-dependent tensile "
+       "limit T(D) (history fields from the B4C strength model)",
+       "shell-paper Sec. III A; JH-2 (physics-notes 7.2); E60-E62",
+       {{"rho0", "g/cm^3", "reference density", 2.51, 0.0, 1e3, true},
+        {"K1", "GPa", "bulk modulus (linear EOS coefficient)", 233.0, 0.0, 1e5, true},
+        {"K2", "GPa", "quadratic EOS coefficient", -593.0, -1e6, 1e6, false},
+        {"K3", "GPa", "cubic EOS coefficient", 2800.0, 0.0, 1e7, false},
+        {"T_i", "GPa", "tensile pressure limit, intact (JH-2 T)", 0.26, 0.0, 1e3, false},
+        {"T_f", "GPa", "tensile pressure limit, failed (T -> T_f at D = 1)", 0.0, 0.0, 1e3, false},
+        {"p_fit_max", "GPa", "upper end of the Us-up fit giving the solver's s", 40.0, 0.0, 1e4,
+         true},
+        {"s_min", "1", "floor of the solver's s", 0.1, 0.0, 10.0, true}},
+       &eos::make_b4c_polynomial,
+       &eos::validate_b4c_eos},
   };
   return table;
 }
