@@ -2,6 +2,7 @@
 // and cavitation values, and the interface probe's layer selection.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "csph/analysis/probes.hpp"
@@ -162,6 +163,132 @@ TEST(InterfaceProbe, PicksTheFirstLayerOfTheWindow) {
   std::ostringstream out2;
   again.sample(0.0, ps, out2, true);
   EXPECT_EQ(out2.str(), out.str());
+}
+
+}  // namespace
+}  // namespace csph
+
+// ---- The "johnson_holmquist" strength model in a store (E64-E66) ----
+
+namespace csph {
+namespace {
+
+Material b4c(const char* set, std::vector<std::pair<std::string, double>> o = {}) {
+  return Material(resolve_material("b4c", set, "", o, "x", "johnson_holmquist"));
+}
+
+// Sets particle i to pressure-density rho, damage D, uniaxial deviatoric strain rate a (eps_eq =
+// a) and a large deviator along x (far beyond any limit).
+void set_state(ParticleStore& ps, std::size_t i, double rho, double D, double a) {
+  ps[F::density][i] = rho;
+  ps[F::damage][i] = D;
+  ps[F::strain_rate][i] = SymTensor3{a, -a / 2, -a / 2, 0, 0, 0};
+  ps[F::deviatoric_stress][i] = SymTensor3{40, -20, -20, 0, 0, 0};
+}
+
+// rho with P(mu) = P (bisection on the polynomial EOS).
+double rho_at(double P) {
+  double lo = -0.5, hi = 0.5;
+  for (int k = 0; k < 200; ++k) {
+    const double m = 0.5 * (lo + hi);
+    const double p = m > 0 ? m * (233 + m * (-593 + m * 2800)) : 233 * m;
+    (p < P ? lo : hi) = m;
+  }
+  return 2.51 * (1 + 0.5 * (lo + hi));
+}
+
+TEST(B4cStrength, RegistryEntryAndTableISets) {
+  const Material m = b4c("b4c_soft");
+  ASSERT_NE(m.strength(), nullptr);
+  EXPECT_DOUBLE_EQ(m.shear_modulus(), 197.0);
+  EXPECT_DOUBLE_EQ(m.def().params.get("sigma_fmax"), 2.0);
+  EXPECT_DOUBLE_EQ(m.def().params.get("P_i0"), 2.3);
+  EXPECT_DOUBLE_EQ(b4c("b4c_hard").def().params.get("sigma_fmax"), 8.5);
+  EXPECT_DOUBLE_EQ(b4c("b4c_adjusted").def().params.get("sigma_i0"), 10.0);
+}
+
+TEST(B4cStrength, LimitAtGivenPressureDamageAndRateMatchesHandValues) {
+  // Hand values (Eqs. 1-4, T_i = 0.26, T_f = 0, C = 0.005, eps* = 1e5):
+  //   (c) P = 8, D = 0.5:  sigma_i = 12.25455, sigma_f = 1.28347, factor 1.057565 -> 7.15866
+  //   (b) P = 8, D = 0.5:  sigma_i = 13.23257, sigma_f = 1.95021 -> 8.02838
+  //   (c) P = -0.1 (tension), D = 0: 10 (P + 0.26)/6.26 * 1.057565 = 0.270304
+  struct Case {
+    const char* set;
+    double P, D, expect;
+  } cases[] = {{"b4c_adjusted", 8.0, 0.5, 7.158665},
+               {"b4c_soft", 8.0, 0.5, 8.028385},
+               {"b4c_adjusted", -0.1, 0.0, 0.270304}};
+  for (const Case& c : cases) {
+    const Material m = b4c(c.set);
+    ParticleStore ps = store_for(m, 1, 2.51);
+    ps.enable(F::strain_rate.index);
+    set_state(ps, 0, rho_at(c.P), c.D, 0.1);  // 0.1 /us = 1e5 /s
+    m.update(ps, 0, 1);
+    EXPECT_NEAR(ps[F::pressure][0], c.P, 1e-9) << c.set;
+    EXPECT_NEAR(ps[F::equivalent_stress][0], c.expect, 1e-5) << c.set << " P " << c.P;
+    EXPECT_NEAR(strength::equivalent_stress(ps[F::deviatoric_stress][0]), c.expect, 1e-5);
+    // The solver's c is c_L = sqrt(c_B^2 + 4G/(3 rho)) by default (R3).
+    const double cb = strength::bulk_sound_speed(strength::b4c_adjusted(), rho_at(c.P));
+    EXPECT_NEAR(ps[F::sound_speed][0], std::sqrt(cb * cb + 4 * 197.0 / (3 * rho_at(c.P))), 1e-12);
+  }
+}
+
+TEST(B4cStrength, CorrectStateGrowsDamageAndBulking) {
+  const Material m = b4c("b4c_adjusted");
+  ParticleStore ps = store_for(m, 2, 2.51);
+  ps.enable(F::strain_rate.index);
+  set_state(ps, 0, rho_at(8.0), 0.0, 0.1);  // far beyond sigma_i: JH-2 damage, bulking
+  set_state(ps, 1, rho_at(8.0), 0.0, 0.1);
+  ps[F::deviatoric_stress][1] = SymTensor3{2, -1, -1, 0, 0, 0};  // sigma_eq = 3 < sigma_i: elastic
+  m.correct_state(ps, 0, 2, 1e-3);
+  // Particle 0: d eps_p = (40*1.5 - 12.254*1.0576)/(3G) = 0.0796 >> eps_f = 0.001 (P*+T*)^0.5
+  // -> fully failed in one step, limit sigma_f(P_new), positive bulking pressure.
+  EXPECT_DOUBLE_EQ(ps[F::damage][0], 1.0);
+  EXPECT_GT(ps[F::bulking_pressure][0], 0.0);
+  EXPECT_GT(ps[F::plastic_strain][0], 0.07);
+  const double P_new = 8.0 + ps[F::bulking_pressure][0];
+  const strength::JhParams c = strength::b4c_adjusted();
+  EXPECT_NEAR(ps[F::equivalent_stress][0], strength::strength_limit(c, P_new, 1.0, 0.1), 1e-9);
+  // Particle 1 is untouched.
+  EXPECT_EQ(ps[F::damage][1], 0.0);
+  EXPECT_EQ(ps[F::bulking_pressure][1], 0.0);
+  EXPECT_NEAR(ps[F::equivalent_stress][1], 3.0, 1e-12);
+  // The next EOS update sees the bulking: p = P(mu) + dP.
+  m.update(ps, 0, 1);
+  EXPECT_NEAR(ps[F::pressure][0], P_new, 1e-9);
+}
+
+TEST(B4cStrength, KineticLawOption) {
+  const Material m = b4c("b4c_adjusted", {{"damage_law", 1.0}, {"tau_f", 0.01}});
+  ParticleStore ps = store_for(m, 1, 2.51);
+  ps.enable(F::strain_rate.index);
+  set_state(ps, 0, rho_at(8.0), 0.0, 0.1);
+  m.correct_state(ps, 0, 1, 1e-3);
+  EXPECT_NEAR(ps[F::damage][0], 1.0 - std::exp(-0.1), 1e-12);  // 1 - exp(-dt/tau_f)
+}
+
+TEST(B4cStrength, DeckErrorsNameTheKey) {
+  auto err = [](std::vector<std::pair<std::string, double>> o) {
+    try {
+      resolve_material("b4c", "b4c_soft", "", o, "deck.toml:3", "johnson_holmquist");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(err({{"sigma_imax", 5.0}}).find("'sigma_imax'"), std::string::npos);  // < sigma_i0
+  EXPECT_NE(err({{"sigma_fmax", 0.5}}).find("'sigma_fmax'"), std::string::npos);  // < sigma_f0
+  EXPECT_NE(err({{"HEL", 5.0}}).find("'HEL'"), std::string::npos);                // < P_HEL
+  EXPECT_NE(err({{"damage_law", 0.5}}).find("'damage_law'"), std::string::npos);
+  EXPECT_NE(err({{"G", -1.0}}).find("'G'"), std::string::npos);
+  EXPECT_EQ(err({}), "");
+  // The model needs the B4C EOS.
+  try {
+    resolve_material("x", "cu_ofhc", "", {}, "deck.toml:9", "johnson_holmquist");
+    ADD_FAILURE() << "accepted johnson_holmquist on a Mie-Grueneisen EOS";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("b4c_polynomial"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -65,6 +65,20 @@ const std::vector<LibraryStrength>& strength_library() {
        "Steinberg UCRL-MA-106439 G0, Y0 via Uintah SCG_CopperOFHC.xml [checked]"},
       {"lif", "von_mises", {{"shear_modulus", 49.0}, {"yield_stress", 0.36}},
        "Steinberg G0, Y0 via Uintah SCG_LithiumFluoride.xml [checked]"},
+      // B4C: shell-paper Table I columns (a), (b), (c); G and the rest from the JH-2 base
+      // (johnson_holmquist defaults; physics-notes 7.2).
+      {"b4c_hard", "johnson_holmquist",
+       {{"sigma_i0", 6.7}, {"sigma_imax", 14.3}, {"P_i0", 2.3},
+        {"sigma_f0", 5.0}, {"sigma_fmax", 8.5}, {"P_f0", 5.0}},
+       "shell-paper Table I(a) [reference paper]"},
+      {"b4c_soft", "johnson_holmquist",
+       {{"sigma_i0", 6.7}, {"sigma_imax", 14.3}, {"P_i0", 2.3},
+        {"sigma_f0", 1.0}, {"sigma_fmax", 2.0}, {"P_f0", 2.0}},
+       "shell-paper Table I(b) [reference paper]"},
+      {"b4c_adjusted", "johnson_holmquist",
+       {{"sigma_i0", 10.0}, {"sigma_imax", 14.3}, {"P_i0", 6.0},
+        {"sigma_f0", 1.0}, {"sigma_fmax", 2.0}, {"P_f0", 6.0}},
+       "shell-paper Table I(c) [reference paper]"},
   };
   return lib;
 }

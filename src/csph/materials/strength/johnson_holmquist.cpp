@@ -91,6 +91,12 @@ HelState hel_uniaxial(const JhParams& p, double eps_dot_eq) {
 }
 
 JhStep jh_update(const JhParams& p, const Tensor3& L, double dt, double rho, JhState& st) {
+  // 2. Elastic predictor (Jaumann, S1); the rest is the return with history.
+  st.S = advance_deviatoric(st.S, L, p.G, dt);
+  return jh_return(p, equivalent_strain_rate(L), dt, rho, st);
+}
+
+JhStep jh_return(const JhParams& p, double ed, double dt, double rho, JhState& st) {
   JhStep out;
   const double D0 = st.D;
   const double mu = eos_mu(p, rho);
@@ -99,9 +105,8 @@ JhStep jh_update(const JhParams& p, const Tensor3& L, double dt, double rho, JhS
   const double p_raw = p_poly + st.dP_bulk;
   const double t0 = tensile_limit(p, D0);
   const double P = std::max(p_raw, -t0);
-  // 2. Elastic predictor (Jaumann, S1) and the current limit sigma_d(P, D_n, eps_dot) (J1-J4).
-  const double ed = equivalent_strain_rate(L);
-  SymTensor3 S = advance_deviatoric(st.S, L, p.G, dt);
+  // 2. The trial deviator st.S against the current limit sigma_d(P, D_n, eps_dot) (J1-J4).
+  SymTensor3 S = st.S;
   const double sig_tr = equivalent_stress(S);
   const double sd0 = strength_limit(p, P, D0, ed);
   // 3. Damage (J9 or J10) from the trial state against the current limit.

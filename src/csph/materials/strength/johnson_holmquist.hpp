@@ -254,4 +254,8 @@ struct JhStep {
 // and speeds. Order: docs/strength.md section 5. Allocates nothing.
 JhStep jh_update(const JhParams& p, const Tensor3& L, double dt, double rho, JhState& st);
 
+// The same without the elastic predictor: st.S already holds the trial deviator (a run's
+// integrator advances S, E52), eps_dot_eq is the equivalent strain rate (S3) of the step.
+JhStep jh_return(const JhParams& p, double eps_dot_eq, double dt, double rho, JhState& st);
+
 }  // namespace csph::strength

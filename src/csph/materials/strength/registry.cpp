@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "csph/materials/strength.hpp"
+#include "csph/materials/strength/johnson_holmquist_model.hpp"
 #include "csph/materials/strength/von_mises.hpp"
 
 namespace csph {
@@ -80,6 +81,12 @@ const std::vector<StrengthEntry>& strength_registry() {
         {"yield_stress", "GPa", "yield stress Y (0: no strength)", std::nullopt, 0.0, 1e3, false}},
        &make_von_mises,
        &check_von_mises},
+      {"johnson_holmquist",
+       "boron carbide: sigma_d(P, D) of Eqs. 1-4 with rate term, JH-2 or kinetic damage, bulking",
+       "shell-paper Sec. III A, Eqs. 1-4, Table I; docs/strength.md J1-J10; E64-E66",
+       strength::johnson_holmquist_param_specs(),
+       &strength::make_johnson_holmquist,
+       &strength::check_johnson_holmquist},
   };
   return table;
 }
