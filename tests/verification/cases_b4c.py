@@ -1,0 +1,109 @@
+"""Verification case of the boron-carbide model in runs (issue 3 part B): plate impact with a LiF
+window, Table I(b) against Table I(c) (shell paper Sec. III A, Fig. 3). Registered by verify.py
+through its list of case modules; docs/verification.md, "Plate impact (B4C)", has the results.
+
+Criteria (each computed from the runs and compared with an analytic or model value):
+- the elastic precursor travels at c_L = sqrt((K1 + 4G/3)/rho0) (JH-2 B4C: 14.05 km/s), 5 %;
+- it carries the model's HEL: the largest sigma_x = p - S_xx the intact mid-target tracer
+  carries (the precursor amplitude) lies between the model HEL of the elastic uniaxial-strain
+  path (docs/strength.md section 8) at the static rate and at 1e6 /s, with 10 % margin (on the
+  precursor plateau the strain rate falls towards 0, so the static HEL is the lower end);
+- the failure wave passes: damage at the mid tracer ends at 1;
+- the release from the flyer's back surface reaches the interface: u(t_end) < 0.9 peak u;
+- Fig. 3's finding: max |u_b - u_c| / peak u over the whole history (reported) and over the
+  main-wave plateau (criterion, 5 %);
+- conservation of mass and energy (verify.Report.conservation).
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+import verify
+
+sys.path.insert(0, os.path.join(verify.ROOT, "tools"))
+import fig3  # noqa: E402
+
+# JH-2 B4C base (physics-notes 7.2) and the Table I curves (intact: sigma0, smax, P0, T).
+RHO0, G, K1, K2, K3, C = 2.51, 197.0, 233.0, -593.0, 2800.0, 0.005
+INTACT = {"b": (6.7, 14.3, 2.3, 0.26), "c": (10.0, 14.3, 6.0, 0.26)}
+C_L = math.sqrt((K1 + 4.0 * G / 3.0) / RHO0)
+
+
+def _p(mu):
+    return mu * (K1 + mu * (K2 + mu * K3)) if mu > 0 else K1 * mu
+
+
+def _sigma(curve, P):
+    s0, smax, P0, T = curve
+    if P <= P0:
+        return max(0.0, s0 * (P + T) / (P0 + T))
+    a = s0 / ((smax - s0) * (P0 + T))
+    return s0 + (smax - s0) * (1.0 - math.exp(-a * (P - P0)))
+
+
+def model_hel(curve, rate_per_s):
+    """sigma_x at the first crossing of the elastic path 2G ln(1+mu) with sigma_i(P(mu)) f."""
+    f = 1.0 + C * math.log(rate_per_s) if rate_per_s > 1 else 1.0
+    g = lambda mu: 2 * G * math.log1p(mu) - _sigma(curve, _p(mu)) * f  # noqa: E731
+    mu_hi = math.expm1(1.01 * curve[1] * f / (2 * G)) + 1e-6
+    lo, hi = 0.0, mu_hi
+    for k in range(1, 4001):
+        if g(mu_hi * k / 4000) >= 0:
+            lo, hi = mu_hi * (k - 1) / 4000, mu_hi * k / 4000
+            break
+    for _ in range(100):
+        m = 0.5 * (lo + hi)
+        lo, hi = (m, hi) if g(m) < 0 else (lo, m)
+    mu = 0.5 * (lo + hi)
+    return _p(mu) + 2.0 / 3.0 * 2 * G * math.log1p(mu)
+
+
+def case_plate_impact_b4c(rep, csph, out, threads):
+    d = verify.read_deck("plate_impact_b4c_c.toml")
+    t_end = d["run"]["t_end"]
+    rep.info("B4C c_L = sqrt((K1 + 4G/3)/rho0) (km/s)", C_L, 14.053, "docs/strength.md sec. 8")
+    runs = {}
+    for v in ("b", "c"):
+        rdir, summ = verify.run_csph(rep, csph, os.path.join(verify.DECKS, f"plate_impact_b4c_{v}.toml"),
+                                     out, f"plate_impact_b4c_{v}", (), threads)
+        runs[v] = rdir
+        m, _, _ = fig3.measures(rdir, 2.0, 4.0, 0.4)
+        rep.rel(f"({v}) precursor speed, mid tracer -> interface (km/s)", m["precursor_speed"], C_L, 0.05)
+        lo, hi = model_hel(INTACT[v], 1.0), model_hel(INTACT[v], 1e6)
+        rep.info(f"({v}) model HEL static, at 1e6 /s (GPa)", lo, hi, "elastic uniaxial path")
+        hel = m["hel_sigma_x"]
+        rep.check(f"({v}) precursor sigma_x at the intact mid tracer (GPa)", hel, f"{lo:.2f}..{hi:.2f}",
+                  "bracket -10 %/+10 %", bool(np.isfinite(hel) and 0.9 * lo <= hel <= 1.1 * hi))
+        rep.info(f"({v}) sigma_x at failure onset, mid tracer (GPa)", m["sigma_x_failure_onset"])
+        rep.info(f"({v}) precursor level at the interface (km/s)", m["precursor_interface_velocity"])
+        rep.info(f"({v}) main-wave arrival at the interface, half peak (us)", m["main_wave_arrival_interface"])
+        rep.info(f"({v}) peak sigma_x at the mid tracer (GPa)", m["peak_sigma_x_mid"])
+        rep.check(f"({v}) damage at the mid tracer at t_end", m["final_damage_mid"], 1.0, "== 1",
+                  m["final_damage_mid"] >= 1.0 - 1e-12)
+        pk = m["peak_interface_velocity"]
+        rep.info(f"({v}) peak interface velocity (km/s)", pk, "", f"at t = {m['t_peak']:.3f} us")
+        rep.check(f"({v}) interface velocity at t_end / peak (release)", m["final_interface_velocity"] / pk,
+                  0.9, "< 0.9", m["final_interface_velocity"] < 0.9 * pk)
+        rep.conservation(f"plate_impact_b4c_{v}", summ)
+    fig = os.path.join(out, "plate_impact_b4c.png")
+    res = fig3.main([runs["b"], runs["c"], "-o", fig, "--labels", "Table I(b)", "Table I(c)"])
+    rep.info("max |u_b - u_c| / peak u, whole history", res["max_abs_du_over_peak"], "",
+             f"at t = {res['t_max_abs_du']:.3f} us")
+    rep.info("rms |u_b - u_c| / peak u, whole history", res["rms_du_over_peak"])
+    # Main-wave plateau: from 0.05 us after the later peak-velocity arrival... simplest robust
+    # window: where both histories exceed 90 % of their common peak.
+    p_b, p_c = fig3.read_probes(runs["b"]), fig3.read_probes(runs["c"])
+    tt = np.linspace(0.0, t_end, 4000)
+    ub = np.interp(tt, p_b["time_us"], p_b["visar_velocity_x"])
+    uc = np.interp(tt, p_c["time_us"], p_c["visar_velocity_x"])
+    peak = max(ub.max(), uc.max())
+    sel = (ub > 0.9 * peak) & (uc > 0.9 * peak)
+    plateau = float(np.abs(ub - uc)[sel].max() / peak) if sel.any() else float("nan")
+    rep.check("max |u_b - u_c| / peak u on the plateau (both > 0.9 peak)", plateau, 0.0, "<= 0.05",
+              bool(np.isfinite(plateau) and plateau <= 0.05))
+    return fig
+
+
+CASES = {"plate_impact_b4c": case_plate_impact_b4c}

@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""A Fig.-3-like figure (shell paper, Fig. 3): interface (VISAR) velocity histories of plate-impact
+runs with different B4C strength sets, plus the measures reported in docs/verification.md.
+
+    /usr/bin/python3 tools/fig3.py RUN_B RUN_C [-o fig3.png] [--labels "Table I(b)" "Table I(c)"]
+
+Each RUN is a csph run directory of a decks/plate_impact_b4c_*.toml deck: probes.csv with the
+interface probe "visar" (mean u_x of the first LiF layer at the B4C/LiF interface) and the tracer
+"b4c_mid" (mid-target B4C particle: velocity, pressure, deviatoric stress, damage). Prints JSON
+with, per run, the precursor speed (arrival at b4c_mid and at the interface, 10 % of the precursor
+level), the peak interface velocity, the longitudinal stress sigma_x = p - S_xx at the mid tracer
+when it starts to fail (damage > 0: the run's HEL), and, for the pair, max |du| / peak u.
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_probes(run):
+    with open(os.path.join(run, "probes.csv")) as f:
+        r = csv.reader(f)
+        head = next(r)
+        rows = np.array([[float(v) for v in row] for row in r])
+    return {h: rows[:, k] for k, h in enumerate(head)}
+
+
+def arrival(t, u, level):
+    """First time u reaches level (linear interpolation); nan if never."""
+    k = np.nonzero(u >= level)[0]
+    if len(k) == 0:
+        return float("nan")
+    k = k[0]
+    if k == 0:
+        return float(t[0])
+    return float(t[k - 1] + (level - u[k - 1]) * (t[k] - t[k - 1]) / (u[k] - u[k - 1]))
+
+
+def measures(run, x_mid, x_int, u_pre):
+    p = read_probes(run)
+    t = p["time_us"]
+    u_int = p["visar_velocity_x"]
+    u_mid = p["b4c_mid_velocity_x"]
+    m = {"run": run}
+    m["peak_interface_velocity"] = float(u_int.max())
+    m["t_peak"] = float(t[np.argmax(u_int)])
+    t_mid = arrival(t, u_mid, 0.1 * u_pre)
+    t_int = arrival(t, u_int, 0.1 * u_pre)
+    m["precursor_arrival_mid"] = t_mid
+    m["precursor_arrival_interface"] = t_int
+    m["precursor_speed"] = (x_int - x_mid) / (t_int - t_mid)
+    # Main-wave arrival at the interface (half the peak) and the precursor level ahead of it
+    # (median over the middle of the interval between the two arrivals).
+    t50 = arrival(t, u_int, 0.5 * m["peak_interface_velocity"])
+    m["main_wave_arrival_interface"] = t50
+    w = (t > t_int + 0.3 * (t50 - t_int)) & (t < t50 - 0.2 * (t50 - t_int))
+    m["precursor_interface_velocity"] = float(np.median(u_int[w])) if w.any() else float("nan")
+    if "b4c_mid_damage" in p:
+        sx = p["b4c_mid_pressure"] - p["b4c_mid_deviatoric_stress_xx"]
+        k = np.nonzero(p["b4c_mid_damage"] > 0)[0]
+        # The run's HEL: the largest sigma_x the intact (D = 0) mid tracer carries (the elastic
+        # precursor's amplitude), and sigma_x when it starts to fail.
+        m["hel_sigma_x"] = float(sx[: k[0]].max()) if len(k) else float("nan")
+        m["sigma_x_failure_onset"] = float(sx[k[0]]) if len(k) else float("nan")
+        m["t_failure_mid"] = float(t[k[0]]) if len(k) else float("nan")
+        m["peak_sigma_x_mid"] = float(sx.max())
+        m["final_damage_mid"] = float(p["b4c_mid_damage"][-1])
+    m["final_interface_velocity"] = float(u_int[-1])
+    return m, t, u_int
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("-o", "--out", default="fig3.png")
+    ap.add_argument("--labels", nargs="*")
+    ap.add_argument("--x-mid", type=float, default=2.0, help="mm, mid tracer position")
+    ap.add_argument("--x-int", type=float, default=4.0, help="mm, B4C/LiF interface")
+    ap.add_argument("--u-pre", type=float, default=0.4,
+                    help="km/s, rough precursor level for the 10 %% arrival threshold")
+    a = ap.parse_args(argv)
+    labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
+    out = {"runs": []}
+    hist = []
+    for run, lab in zip(a.runs, labels):
+        m, t, u = measures(run, a.x_mid, a.x_int, a.u_pre)
+        m["label"] = lab
+        out["runs"].append(m)
+        hist.append((t, u))
+        ax.plot(t, u, lw=1.4, label=lab)
+    if len(hist) >= 2:
+        (t0, u0), (t1, u1) = hist[0], hist[1]
+        tt = np.linspace(max(t0[0], t1[0]), min(t0[-1], t1[-1]), 2000)
+        du = np.abs(np.interp(tt, t0, u0) - np.interp(tt, t1, u1))
+        peak = max(u0.max(), u1.max())
+        out["max_abs_du"] = float(du.max())
+        out["max_abs_du_over_peak"] = float(du.max() / peak)
+        out["t_max_abs_du"] = float(tt[np.argmax(du)])
+        out["rms_du_over_peak"] = float(np.sqrt(np.mean(du ** 2)) / peak)
+        ax.plot(tt, du, color="0.5", lw=0.8, ls=":", label="|difference|")
+    ax.set_xlabel("t (µs)")
+    ax.set_ylabel("B4C/LiF interface velocity (km/s)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8.5)
+    title = "Plate impact: Cu flyer 2 km/s → B4C 4 mm → LiF (cf. shell paper Fig. 3)"
+    if "max_abs_du_over_peak" in out:
+        title += f"\nmax |Δu| / peak u = {out['max_abs_du_over_peak']:.3f}"
+    ax.set_title(title, fontsize=10)
+    fig.savefig(a.out, dpi=130)
+    out["figure"] = a.out
+    json.dump(out, sys.stdout, indent=1)
+    print()
+    return out
+
+
+if __name__ == "__main__":
+    main()
