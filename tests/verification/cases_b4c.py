@@ -8,10 +8,12 @@ Criteria (each computed from the runs and compared with an analytic or model val
   carries (the precursor amplitude) lies between the model HEL of the elastic uniaxial-strain
   path (docs/strength.md section 8) at the static rate and at 1e6 /s, with 10 % margin (on the
   precursor plateau the strain rate falls towards 0, so the static HEL is the lower end);
+- the interface probe sees it: its precursor level matches the impedance match of that
+  sigma_x (elastic B4C, LiF Hugoniot), 5 %;
 - the failure wave passes: damage at the mid tracer ends at 1;
 - the release from the flyer's back surface reaches the interface: u(t_end) < 0.9 peak u;
-- Fig. 3's finding: max |u_b - u_c| / peak u over the whole history (reported) and over the
-  main-wave plateau (criterion, 5 %);
+- Fig. 3's finding: max |u_b - u_c| / peak u over the whole history (reported) and behind the
+  main wave, plateau and release (criterion, 5 %);
 - conservation of mass and energy (verify.Report.conservation).
 """
 import math
@@ -60,15 +62,35 @@ def model_hel(curve, rate_per_s):
     return _p(mu) + 2.0 / 3.0 * 2 * G * math.log1p(mu)
 
 
+LIF = (2.638, 5.15, 1.35)  # lif library set: rho0, c0, s
+
+
+def interface_velocity(sigma_x):
+    """Transmitted particle velocity of an elastic B4C wave of amplitude sigma_x into LiF:
+    2 sigma_x - rho0 c_L u = rho_L (c_L' + s u) u (acoustic B4C, LiF Hugoniot)."""
+    zb = RHO0 * C_L
+    lo, hi = 0.0, 5.0
+    for _ in range(100):
+        u = 0.5 * (lo + hi)
+        lo, hi = (u, hi) if LIF[0] * (LIF[1] + LIF[2] * u) * u < 2 * sigma_x - zb * u else (lo, u)
+    return 0.5 * (lo + hi)
+
+
 def case_plate_impact_b4c(rep, csph, out, threads):
+    runs, summs = {}, {}
+    for v in ("b", "c"):
+        runs[v], summs[v] = verify.run_csph(
+            rep, csph, os.path.join(verify.DECKS, f"plate_impact_b4c_{v}.toml"), out,
+            f"plate_impact_b4c_{v}", (), threads)
+    return analyse(rep, runs, summs, out)
+
+
+def analyse(rep, runs, summs, out):
     d = verify.read_deck("plate_impact_b4c_c.toml")
     t_end = d["run"]["t_end"]
     rep.info("B4C c_L = sqrt((K1 + 4G/3)/rho0) (km/s)", C_L, 14.053, "docs/strength.md sec. 8")
-    runs = {}
     for v in ("b", "c"):
-        rdir, summ = verify.run_csph(rep, csph, os.path.join(verify.DECKS, f"plate_impact_b4c_{v}.toml"),
-                                     out, f"plate_impact_b4c_{v}", (), threads)
-        runs[v] = rdir
+        rdir, summ = runs[v], summs[v]
         m, _, _ = fig3.measures(rdir, 2.0, 4.0, 0.4)
         rep.rel(f"({v}) precursor speed, mid tracer -> interface (km/s)", m["precursor_speed"], C_L, 0.05)
         lo, hi = model_hel(INTACT[v], 1.0), model_hel(INTACT[v], 1e6)
@@ -77,7 +99,8 @@ def case_plate_impact_b4c(rep, csph, out, threads):
         rep.check(f"({v}) precursor sigma_x at the intact mid tracer (GPa)", hel, f"{lo:.2f}..{hi:.2f}",
                   "bracket -10 %/+10 %", bool(np.isfinite(hel) and 0.9 * lo <= hel <= 1.1 * hi))
         rep.info(f"({v}) sigma_x at failure onset, mid tracer (GPa)", m["sigma_x_failure_onset"])
-        rep.info(f"({v}) precursor level at the interface (km/s)", m["precursor_interface_velocity"])
+        rep.rel(f"({v}) precursor level at the interface vs impedance match of that sigma_x (km/s)",
+                m["precursor_interface_velocity"], interface_velocity(hel), 0.05)
         rep.info(f"({v}) main-wave arrival at the interface, half peak (us)", m["main_wave_arrival_interface"])
         rep.info(f"({v}) peak sigma_x at the mid tracer (GPa)", m["peak_sigma_x_mid"])
         rep.check(f"({v}) damage at the mid tracer at t_end", m["final_damage_mid"], 1.0, "== 1",
@@ -92,17 +115,27 @@ def case_plate_impact_b4c(rep, csph, out, threads):
     rep.info("max |u_b - u_c| / peak u, whole history", res["max_abs_du_over_peak"], "",
              f"at t = {res['t_max_abs_du']:.3f} us")
     rep.info("rms |u_b - u_c| / peak u, whole history", res["rms_du_over_peak"])
-    # Main-wave plateau: from 0.05 us after the later peak-velocity arrival... simplest robust
-    # window: where both histories exceed 90 % of their common peak.
+    # Behind the main wave: from the later of the two peak times (the end of the rise) to t_end,
+    # so the plateau and the release from the flyer's back surface. (A window "both above 0.9
+    # peak" also takes in the end of the rise, where the two waves arrive 0.02 us apart, and
+    # measures the arrival-time difference instead; it is reported as information.)
     p_b, p_c = fig3.read_probes(runs["b"]), fig3.read_probes(runs["c"])
     tt = np.linspace(0.0, t_end, 4000)
     ub = np.interp(tt, p_b["time_us"], p_b["visar_velocity_x"])
     uc = np.interp(tt, p_c["time_us"], p_c["visar_velocity_x"])
     peak = max(ub.max(), uc.max())
-    sel = (ub > 0.9 * peak) & (uc > 0.9 * peak)
-    plateau = float(np.abs(ub - uc)[sel].max() / peak) if sel.any() else float("nan")
-    rep.check("max |u_b - u_c| / peak u on the plateau (both > 0.9 peak)", plateau, 0.0, "<= 0.05",
-              bool(np.isfinite(plateau) and plateau <= 0.05))
+    both = (ub > 0.9 * peak) & (uc > 0.9 * peak)
+    rep.info("max |u_b - u_c| / peak u where both > 0.9 peak (incl. end of rise)",
+             float(np.abs(ub - uc)[both].max() / peak) if both.any() else float("nan"))
+    behind = tt >= max(tt[np.argmax(ub)], tt[np.argmax(uc)])
+    after = float(np.abs(ub - uc)[behind].max() / peak)
+    rep.check("max |u_b - u_c| / peak u behind the main wave (plateau + release)", after, 0.0,
+              "<= 0.05", bool(np.isfinite(after) and after <= 0.05))
+    for v in ("b", "c"):
+        s0 = verify.snap.at_time(runs[v], 0.0)
+        p0 = float(np.linalg.norm((s0["mass"][:, None] * s0["velocity"]).sum(axis=0)))
+        rep.info(f"({v}) |momentum change| / initial momentum (periodic slab, free ends)",
+                 summs[v]["conservation"]["momentum_abs_change"] / p0, "", "not a criterion")
     return fig
 
 
