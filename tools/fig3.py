@@ -87,7 +87,7 @@ def main(argv=None):
                     help="km/s, rough precursor level for the 10 %% arrival threshold")
     a = ap.parse_args(argv)
     labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
-    fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(13, 4.8), layout="constrained")
     out = {"runs": []}
     hist = []
     for run, lab in zip(a.runs, labels):
@@ -95,7 +95,13 @@ def main(argv=None):
         m["label"] = lab
         out["runs"].append(m)
         hist.append((t, u))
-        ax.plot(t, u, lw=1.4, label=lab)
+        line, = ax.plot(t, u, lw=1.4, label=lab)
+        p = read_probes(run)
+        if "b4c_mid_damage" in p:
+            sx = p["b4c_mid_pressure"] - p["b4c_mid_deviatoric_stress_xx"]
+            ax2.plot(p["time_us"], sx, lw=1.4, color=line.get_color(), label=f"{lab}: sigma_x")
+            ax2.plot(p["time_us"], 10 * p["b4c_mid_damage"], lw=1.0, ls="--", color=line.get_color(),
+                     label=f"{lab}: 10 x damage")
     if len(hist) >= 2:
         (t0, u0), (t1, u1) = hist[0], hist[1]
         tt = np.linspace(max(t0[0], t1[0]), min(t0[-1], t1[-1]), 2000)
@@ -114,6 +120,12 @@ def main(argv=None):
     if "max_abs_du_over_peak" in out:
         title += f"\nmax |Δu| / peak u = {out['max_abs_du_over_peak']:.3f}"
     ax.set_title(title, fontsize=10)
+    ax2.set_xlabel("t (µs)")
+    ax2.set_ylabel("mid-target B4C tracer: sigma_x = p - S_xx (GPa); 10 x damage")
+    ax2.set_title("x = 2 mm: elastic precursor (intact), then failure as the main wave arrives",
+                  fontsize=10)
+    ax2.grid(alpha=0.3)
+    ax2.legend(loc="center right", fontsize=8.5)
     fig.savefig(a.out, dpi=130)
     out["figure"] = a.out
     json.dump(out, sys.stdout, indent=1)
