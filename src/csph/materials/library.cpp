@@ -6,8 +6,8 @@ namespace csph {
 
 const std::vector<LibrarySet>& material_library() {
   static const std::vector<LibrarySet> lib = {
-      {"pb_shell_paper", "lead, Mie-Grueneisen", "mie_gruneisen",
-       {{"rho0", 11.35}, {"c0", 2.58}, {"s", 1.26}, {"gamma0", 1.7}},
+      {"pb_shell_paper", "lead, Mie-Grueneisen, tensile failure at 1 GPa (Sec. IV D)", "mie_gruneisen",
+       {{"rho0", 11.35}, {"c0", 2.58}, {"s", 1.26}, {"gamma0", 1.7}, {"cavitation_pressure", 1.0}},
        "shell-paper Table III [reference paper]"},
       {"pmma_shell_paper", "plexiglass, Mie-Grueneisen", "mie_gruneisen",
        {{"rho0", 1.19}, {"c0", 3.5}, {"s", 1.15}, {"gamma0", 0.97}},
@@ -35,6 +35,17 @@ const std::vector<LibrarySet>& material_library() {
         {"ig_y", 2.0 / 9.0}, {"ig_r", 4.0}, {"ig_z", 1.6}, {"riemann_c_solid", 2.319},
         {"riemann_s_solid", 1.447}, {"riemann_c_gas", 6.502}, {"riemann_s_gas", 1.19}},
        "shell-paper Table II and Eq. 5 (Lee-Tarver 1980 constants) [reference paper]"},
+      // Boron carbide: JH-2 B4C base (rho0, K1-K3, T = T_i) with the shell paper's Table I strength
+      // columns (a), (b), (c) (strength keys: B4C strength model, docs/strength.md).
+      {"b4c_hard", "boron carbide, Table I(a) 'hard' (Vogler)", "b4c_polynomial",
+       {{"rho0", 2.51}, {"K1", 233.0}, {"K2", -593.0}, {"K3", 2800.0}, {"T_i", 0.26}, {"T_f", 0.0}},
+       "shell-paper Table I(a) [reference paper]; JH-2 B4C, Radioss /MAT/LAW79 [checked]"},
+      {"b4c_soft", "boron carbide, Table I(b) 'soft' (Grady)", "b4c_polynomial",
+       {{"rho0", 2.51}, {"K1", 233.0}, {"K2", -593.0}, {"K3", 2800.0}, {"T_i", 0.26}, {"T_f", 0.0}},
+       "shell-paper Table I(b) [reference paper]; JH-2 B4C, Radioss /MAT/LAW79 [checked]"},
+      {"b4c_adjusted", "boron carbide, Table I(c) adjusted (the paper's final set)", "b4c_polynomial",
+       {{"rho0", 2.51}, {"K1", 233.0}, {"K2", -593.0}, {"K3", 2800.0}, {"T_i", 0.26}, {"T_f", 0.0}},
+       "shell-paper Table I(c) [reference paper]; JH-2 B4C, Radioss /MAT/LAW79 [checked]"},
       {"ideal_gas_1.4", "diatomic ideal gas, gamma = 1.4, rho0 = 1", "ideal_gas",
        {{"rho0", 1.0}, {"gamma", 1.4}},
        "verification gas (Sod, Sedov)"},
@@ -62,6 +73,20 @@ const std::vector<LibraryStrength>& strength_library() {
        "Steinberg UCRL-MA-106439 G0, Y0 via Uintah SCG_CopperOFHC.xml [checked]"},
       {"lif", "von_mises", {{"shear_modulus", 49.0}, {"yield_stress", 0.36}},
        "Steinberg G0, Y0 via Uintah SCG_LithiumFluoride.xml [checked]"},
+      // B4C: shell-paper Table I columns (a), (b), (c); G and the rest from the JH-2 base
+      // (johnson_holmquist defaults; physics-notes 7.2).
+      {"b4c_hard", "johnson_holmquist",
+       {{"sigma_i0", 6.7}, {"sigma_imax", 14.3}, {"P_i0", 2.3},
+        {"sigma_f0", 5.0}, {"sigma_fmax", 8.5}, {"P_f0", 5.0}},
+       "shell-paper Table I(a) [reference paper]"},
+      {"b4c_soft", "johnson_holmquist",
+       {{"sigma_i0", 6.7}, {"sigma_imax", 14.3}, {"P_i0", 2.3},
+        {"sigma_f0", 1.0}, {"sigma_fmax", 2.0}, {"P_f0", 2.0}},
+       "shell-paper Table I(b) [reference paper]"},
+      {"b4c_adjusted", "johnson_holmquist",
+       {{"sigma_i0", 10.0}, {"sigma_imax", 14.3}, {"P_i0", 6.0},
+        {"sigma_f0", 1.0}, {"sigma_fmax", 2.0}, {"P_f0", 6.0}},
+       "shell-paper Table I(c) [reference paper]"},
   };
   return lib;
 }

@@ -16,19 +16,35 @@ Material::Material(MaterialDef def) : def_(std::move(def)) {
     CSPH_REQUIRE(st != nullptr, "unknown strength model " + def_.strength);
     strength_ = st->make(def_.params);
   }
+  p_cav_ = def_.params.get_or("cavitation_pressure", 0.0);
 }
 
 std::vector<int> Material::required_fields() const {
-  std::vector<int> f;
+  std::vector<int> f = eos_->required_fields();
   if (eos_->has_temperature()) f.push_back(F::temperature.index);
+  if (p_cav_ > 0) f.push_back(F::tensile_failed.index);
   if (strength_) {
     for (int k : {F::deviatoric_stress.index, F::deviatoric_stress_rate.index,
                   F::stress_half.index, F::equivalent_stress.index, F::plastic_strain.index})
       f.push_back(k);
     for (int k : strength_->extra_fields()) f.push_back(k);
   }
-  for (int k : eos_->required_fields()) f.push_back(k);
   return f;
+}
+
+void Material::update(ParticleStore& ps, std::size_t b, std::size_t e) const {
+  eos_->update(ps, b, e);
+  if (strength_) strength_->update_state(ps, b, e);
+  if (p_cav_ > 0) apply_tensile_failure_range(p_cav_, ps, b, e);
+}
+
+const std::vector<ParamSpec>& common_param_specs() {
+  static const std::vector<ParamSpec> specs = {
+      {"cavitation_pressure", "GPa",
+       "tensile failure: fails once p < -cavitation_pressure, then carries no tension "
+       "(0: off; lead 1 GPa, shell-paper Sec. IV D)",
+       0.0, 0.0, 1e4, false}};
+  return specs;
 }
 
 std::vector<ParamSpec> material_param_specs(const std::string& eos, const std::string& strength) {
@@ -36,6 +52,7 @@ std::vector<ParamSpec> material_param_specs(const std::string& eos, const std::s
   if (const EosEntry* e = find_eos(eos)) specs = e->params;
   if (const StrengthEntry* s = strength.empty() ? nullptr : find_strength(strength))
     specs.insert(specs.end(), s->params.begin(), s->params.end());
+  for (const auto& s : common_param_specs()) specs.push_back(s);
   return specs;
 }
 
@@ -81,6 +98,9 @@ MaterialDef resolve_material(const std::string& name, const std::string& library
   }
   if (d.source.empty()) d.source = "deck";
   resolve_params(specs, d.params, context);
+  if (e->validate)
+    if (const std::string why = e->validate(d.params); !why.empty())
+      throw InputError(fmt::format("{}: {}", context, why));
   if (st && st->check) {
     const std::string why = st->check(d.params);
     if (!why.empty()) throw InputError(fmt::format("{}: {}", context, why));

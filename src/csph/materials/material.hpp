@@ -35,10 +35,9 @@ class Material {
   double shear_modulus() const { return strength_ ? strength_->shear_modulus() : 0.0; }
   // Point-wise state update for owned particles [b, e) (p, c, s, T; with strength the yield
   // return of the predicted S, c_L and sigma_eq).
-  void update(ParticleStore& ps, std::size_t b, std::size_t e) const {
-    eos_->update(ps, b, e);
-    if (strength_) strength_->update_state(ps, b, e);
-  }
+  // Then tensile failure (E63) if the material has a cavitation_pressure.
+  void update(ParticleStore& ps, std::size_t b, std::size_t e) const;
+  double cavitation_pressure() const { return p_cav_; }  // GPa, 0: no tensile failure
   // Deviatoric stress rate (after the gradients); no-op for a fluid.
   void update_rates(ParticleStore& ps, std::size_t b, std::size_t e) const {
     if (strength_) strength_->update_rates(ps, b, e);
@@ -53,7 +52,16 @@ class Material {
   MaterialDef def_;
   std::unique_ptr<EosModel> eos_;
   std::unique_ptr<StrengthModel> strength_;
+  double p_cav_ = 0;
 };
+
+// Parameters every material accepts whatever its EOS (cavitation_pressure, E63).
+const std::vector<ParamSpec>& common_param_specs();
+
+// Tensile failure (E63, damage/tensile.hpp) over owned particles [b, e) after the EOS update:
+// marks tensile_failed, sets p_floor = -p_cav (intact) or 0 (failed), zeroes p (and S) of a
+// failed particle in tension.
+void apply_tensile_failure_range(double p_cav, ParticleStore& ps, std::size_t b, std::size_t e);
 
 // Builds a MaterialDef from a library name and/or explicit model names and parameter overrides;
 // throws InputError naming `context` (e.g. "deck.toml:12 [materials.lead]") on bad input.
