@@ -5,7 +5,9 @@
 #   ctest -L verification --output-on-failure          # all cases
 #   ctest -L verification -R sod                       # one case
 #
-# Each case is sized to run in under 2 minutes on 2 cores (Release build). The TIMEOUT leaves
+# Each case is sized to run in under 2 minutes on 2 cores (Release build). Cases run on one
+# thread each: ctest -j2 runs two at once, and two 2-thread runs on 2 cores lose most of their
+# time in OpenMP barriers (measured: 2.2x slower wall for the B4C plate impact). The TIMEOUT leaves
 # room for a loaded machine; it is not the budget.
 set(CSPH_VERIFICATION_CASES sod noh sedov flyer)
 # Solids (issue 3): tests/verification/cases_solids.py
@@ -31,5 +33,5 @@ foreach(case ${CSPH_VERIFICATION_CASES})
   set_tests_properties(verification.${case} PROPERTIES
                        LABELS ${_label}
                        TIMEOUT 400
-                       ENVIRONMENT "OMP_NUM_THREADS=2;PYTHONDONTWRITEBYTECODE=1")
+                       ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
 endforeach()

@@ -72,7 +72,7 @@ inline constexpr FieldSpec table[] = {
   {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, false, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
   {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, false, "corrected SPH gradient of p (reconstruction)"},
   {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, false, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
-  {"spin",                "1/us",   vec3, scratch, always,    false, false, false, "axial vector of skew(grad v) (Jaumann rate)"},
+  {"spin",                "1/us",   vec3, scratch, always,    true,  false, false, "axial vector of skew(grad v) (Jaumann rate); a ghost gets det(R) R w"},
   {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, false, "largest pair signal speed, for the time-step vote"},
   {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, false, "v at the half step (integrator)"},
   {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, false, "rho at the half step (integrator)"},

@@ -22,6 +22,14 @@ ParticleStore::Column make_column(FieldType t) {
 }
 }  // namespace
 
+Vec3 GhostTransform::apply_axial(const Vec3& w) const {
+  if (identity_rotation) return w;
+  const double det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
+                     r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+                     r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+  return det * apply_vector(w);
+}
+
 Vec3 GhostTransform::apply_vector(const Vec3& v) const {
   if (identity_rotation) return v;
   return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
@@ -162,18 +170,25 @@ void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
                                 std::span<const int> fields) {
   const std::size_t ng = source.size();
   CSPH_REQUIRE(n_total_ == n_owned_ + ng, "ghost section does not match the halo plan");
+  // One parallel region for all fields; the columns are independent, so a thread goes on to the
+  // next field without waiting (nowait) and there is one barrier in all. A halo copy is cheap per
+  // element, and with few ghosts a region per field cost more than the copy.
+#pragma omp parallel
   for (const int k : fields) {
     if (!enabled_[k]) continue;
     const bool is_pos = kFieldTable[k].is_position;
+    const bool is_axial = k == F::spin.index;
     std::visit(
         [&](auto& v) {
           using T = typename std::remove_reference_t<decltype(v)>::value_type;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
           for (std::size_t g = 0; g < ng; ++g) {
             const T& s = v[source[g]];
             const GhostTransform& tr = transform[transform_index[g]];
             if constexpr (std::is_same_v<T, Vec3>) {
-              v[n_owned_ + g] = is_pos ? tr.apply_point(s) : tr.apply_vector(s);
+              v[n_owned_ + g] = is_pos     ? tr.apply_point(s)
+                                : is_axial ? tr.apply_axial(s)
+                                           : tr.apply_vector(s);
             } else if constexpr (std::is_same_v<T, SymTensor3>) {
               v[n_owned_ + g] = tr.apply_tensor(s);
             } else {

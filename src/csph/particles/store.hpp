@@ -23,6 +23,8 @@ struct GhostTransform {
 
   Vec3 apply_point(const Vec3& x) const { return apply_vector(x) + t; }
   Vec3 apply_vector(const Vec3& v) const;
+  // An axial vector (the spin, axial vector of skew grad v) maps as det(R) R w: a mirror flips it.
+  Vec3 apply_axial(const Vec3& w) const;
   SymTensor3 apply_tensor(const SymTensor3& s) const;
   GhostTransform then(const GhostTransform& next) const;  // next o this
 

@@ -28,9 +28,10 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
                        double Gj, const SymTensor3& Ki, const SymTensor3& Kj, bool mean_continuity,
                        double* bi, std::vector<double>& b) {
   using contact::tangential;
-  // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). Spin
-  // is not copied to ghosts (an axial vector flips under a mirror), so a ghost partner uses w_i.
-  const Vec3 w = j < n ? 0.5 * (wi + wj) : wi;
+  // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). A
+  // ghost carries the transformed spin (det(R) R w), so the pair (i, j') across a periodic face
+  // is the exact image of (j, i') and momentum is conserved.
+  const Vec3 w = 0.5 * (wi + wj);
   const Vec3 De = 0.5 * (Di.dot(e) + Dj.dot(e));
   const Vec3 wxe{w.y * e.z - w.z * e.y, w.z * e.x - w.x * e.z, w.x * e.y - w.y * e.x};
   const Vec3 dv_lin = tangential(r * (De + wxe), e);

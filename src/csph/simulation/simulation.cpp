@@ -139,7 +139,8 @@ void Simulation::evaluate_rates() {
           materials_[m]->update_rates(ps_, ranges_[m].first, ranges_[m].second);
     }
     PhaseTimer::Scope s(timer_, ph_halo_);
-    halo_.apply(ps_, {F::pressure_gradient.index, F::strain_rate.index, F::kernel_correction.index});
+    halo_.apply(ps_, {F::pressure_gradient.index, F::strain_rate.index, F::kernel_correction.index,
+                      F::spin.index});
   }
   PhaseTimer::Scope s(timer_, ph_pair_);
   pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_).interacting_pairs;
