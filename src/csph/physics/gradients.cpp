@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "csph/physics/thread_range.hpp"
+
 namespace csph {
 
 namespace {
@@ -37,16 +39,21 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   const auto h = ps[F::smoothing_length];
   const int nt = omp_get_max_threads();
   ws.buf.resize(static_cast<std::size_t>(nt));
+  ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
 
 #pragma omp parallel
   {
-    std::vector<double>& b = ws.buf[static_cast<std::size_t>(omp_get_thread_num())];
-    b.assign(kStride * n, 0.0);
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    const int t = omp_get_thread_num();
+    std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
+    // The static block of `omp for schedule(static)`, with a buffer over [lo, hi) only.
+    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t);
+    ws.range[static_cast<std::size_t>(t)] = tr;
+    const std::size_t lo = tr.lo;
+    b.assign(kStride * (tr.hi - lo), 0.0);
+    for (std::size_t i = tr.lo; i < tr.end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
       const double hi = h[i], pi = p[i], Vi = m[i] / rho[i];
-      double* bi = &b[kStride * i];
+      double* bi = &b[kStride * (i - lo)];
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
         const Vec3 d = x[j] - xi;
@@ -68,7 +75,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
         for (int a = 0; a < 3; ++a)
           for (int c = 0; c < 3; ++c) bi[9 + 3 * a + c] += wi * dv[a] * e[c];
         if (j < n) {
-          double* bj = &b[kStride * j];
+          double* bj = &b[kStride * (j - lo)];
           for (int c = 0; c < 6; ++c) bj[c] += wj * r * mm[c];
           for (int c = 0; c < 3; ++c) bj[6 + c] += wj * dp * e[c];
           for (int a = 0; a < 3; ++a)
@@ -86,7 +93,10 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   for (std::size_t i = 0; i < n; ++i) {
     double s[kStride] = {};
     for (int t = 0; t < nt; ++t) {
-      const double* bi = &ws.buf[static_cast<std::size_t>(t)][kStride * i];
+      // A buffer not covering i holds exact zeros there: skipping it leaves every sum bitwise.
+      const ThreadRange& tr = ws.range[static_cast<std::size_t>(t)];
+      if (i < tr.lo || i >= tr.hi) continue;
+      const double* bi = &ws.buf[static_cast<std::size_t>(t)][kStride * (i - tr.lo)];
       for (int c = 0; c < kStride; ++c) s[c] += bi[c];
     }
     double inv[6] = {1, 1, 1, 0, 0, 0};

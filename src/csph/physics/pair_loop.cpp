@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "csph/contact/solid.hpp"
+#include "csph/physics/thread_range.hpp"
 
 namespace csph {
 
@@ -26,7 +27,7 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
                        const SymTensor3& Si, const SymTensor3& Sj, const SymTensor3& Di,
                        const SymTensor3& Dj, const Vec3& wi, const Vec3& wj, double Gi,
                        double Gj, const SymTensor3& Ki, const SymTensor3& Kj, double* bi,
-                       std::vector<double>& b) {
+                       double* bj) {
   using contact::tangential;
   // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). Spin
   // is not copied to ghosts (an axial vector flips under a mirror), so a ghost partner uses w_i.
@@ -55,7 +56,6 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
   bi[4] += mj * f * ei;
   bi[5] = std::max(bi[5], vsig);
   if (j < n) {
-    double* bj = &b[6 * j];
     bj[0] -= mi * f * T.x;
     bj[1] -= mi * f * T.y;
     bj[2] -= mi * f * T.z;
@@ -90,19 +90,23 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
 
   const int nt = omp_get_max_threads();
   ws.buf.resize(static_cast<std::size_t>(nt));
+  ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
   std::int64_t npairs = 0;
 
 #pragma omp parallel reduction(+ : npairs)
   {
     const int t = omp_get_thread_num();
     std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
-    b.assign(6 * n, 0.0);
+    // The static block of `omp for schedule(static)`, with a buffer over [lo, hi) only.
+    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t);
+    ws.range[static_cast<std::size_t>(t)] = tr;
+    const std::size_t lo = tr.lo;
+    b.assign(6 * (tr.hi - lo), 0.0);
     // Layout per particle: ax ay az drho de vsig.
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = tr.lo; i < tr.end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
       const double rhoi = rho[i], hi = h[i], mi = m[i];
-      double* bi = &b[6 * i];
+      double* bi = &b[6 * (i - lo)];
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
         const Vec3 d = x[j] - xi;
@@ -146,7 +150,8 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
           if (solid) {
             solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi,
                                 m[j], S[i], S[j], sr[i], sr[j], sp[i], sp[j],
-                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], bi, b);
+                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], bi,
+                                j < n ? &b[6 * (j - lo)] : nullptr);
             continue;
           }
         }
@@ -171,7 +176,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         bi[4] += mj * fp * wi;
         bi[5] = std::max(bi[5], vsig);
         if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
-          double* bj = &b[6 * j];
+          double* bj = &b[6 * (j - lo)];
           bj[0] += mi * fp * G.x;
           bj[1] += mi * fp * G.y;
           bj[2] += mi * fp * G.z;
@@ -192,7 +197,10 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
     Vec3 ai{};
     double dr = 0, dee = 0, vm = c[i];
     for (int t = 0; t < nt; ++t) {
-      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * i];
+      // A buffer not covering i holds exact zeros there: skipping it leaves every sum bitwise.
+      const ThreadRange& tr = ws.range[static_cast<std::size_t>(t)];
+      if (i < tr.lo || i >= tr.hi) continue;
+      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * (i - tr.lo)];
       ai += Vec3{bi[0], bi[1], bi[2]};
       dr += bi[3];
       dee += bi[4];

@@ -14,6 +14,7 @@
 #include "csph/kernels/kernels.hpp"
 #include "csph/neighbors/neighbor_list.hpp"
 #include "csph/particles/store.hpp"
+#include "csph/physics/thread_range.hpp"
 
 namespace csph {
 
@@ -33,7 +34,9 @@ struct PairStats {
 
 // Per-thread accumulation buffers, kept between calls to avoid reallocation.
 struct PairWorkspace {
-  std::vector<std::vector<double>> buf;  // per thread: 6 doubles per owned particle
+  // Per thread: 6 (pair loop) or 18 (gradients) doubles per particle of its range [lo, hi).
+  std::vector<std::vector<double>> buf;
+  std::vector<ThreadRange> range;  // per thread, set by the last pass
 };
 
 // Computes acceleration, density_rate, energy_rate and signal_speed for the owned particles from
