@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <span>
 
 #include "csph/physics/thread_range.hpp"
 
@@ -28,6 +29,28 @@ bool invert_sym(const double m[6], double inv[6]) {
   return true;
 }
 
+// A thread accumulates the 18 sums of its own block's rows in the output columns themselves (M in
+// kernel_correction, G_p in pressure_gradient, K in strain_rate and spin), loaded into and stored
+// from a row of 18 doubles, and only the slab beyond its block into its buffer. The reduction adds
+// the slabs of earlier threads first, in thread order, so every sum is grouped as with one full
+// buffer per thread (performance.md 7.3).
+struct SumRows {
+  std::span<SymTensor3> kc, sr;
+  std::span<Vec3> gp, sp;
+  void load(std::size_t i, double* r) const {
+    const SymTensor3 &a = kc[i], &b = sr[i];
+    const double v[kStride] = {a.xx, a.yy, a.zz, a.xy, a.yz, a.zx, gp[i].x, gp[i].y, gp[i].z,
+                               b.xx, b.yy, b.zz, b.xy, b.yz, b.zx, sp[i].x, sp[i].y, sp[i].z};
+    for (int c = 0; c < kStride; ++c) r[c] = v[c];
+  }
+  void store(std::size_t i, const double* r) const {
+    kc[i] = {r[0], r[1], r[2], r[3], r[4], r[5]};
+    gp[i] = {r[6], r[7], r[8]};
+    sr[i] = {r[9], r[10], r[11], r[12], r[13], r[14]};
+    sp[i] = {r[15], r[16], r[17]};
+  }
+};
+
 template <class Kernel>
 void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   const std::size_t n = ps.n_owned();
@@ -38,6 +61,11 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   const auto p = ps[F::pressure];
   const auto h = ps[F::smoothing_length];
   const int nt = omp_get_max_threads();
+  auto gp = ps[F::pressure_gradient];
+  auto sr = ps[F::strain_rate];
+  auto sp = ps[F::spin];
+  auto kc = ps[F::kernel_correction];
+  const SumRows rows{kc, sr, gp, sp};
   ws.buf.resize(static_cast<std::size_t>(nt));
   ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
 
@@ -45,15 +73,19 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   {
     const int t = omp_get_thread_num();
     std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
-    // The static block of `omp for schedule(static)`, with a buffer over [lo, hi) only.
+    // The static block of `omp for schedule(static)`: rows [lo, end) in the output columns, the
+    // slab [end, hi) in the buffer.
     const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t);
     ws.range[static_cast<std::size_t>(t)] = tr;
-    const std::size_t lo = tr.lo;
-    b.assign(kStride * (tr.hi - lo), 0.0);
-    for (std::size_t i = tr.lo; i < tr.end; ++i) {
+    const std::size_t end = tr.end;
+    b.assign(kStride * (tr.hi - end), 0.0);
+    const double zero[kStride] = {};
+    for (std::size_t i = tr.lo; i < end; ++i) rows.store(i, zero);
+    for (std::size_t i = tr.lo; i < end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
       const double hi = h[i], pi = p[i], Vi = m[i] / rho[i];
-      double* bi = &b[kStride * (i - lo)];
+      double bi[kStride], tj[kStride];
+      rows.load(i, bi);
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
         const Vec3 d = x[j] - xi;
@@ -75,30 +107,32 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
         for (int a = 0; a < 3; ++a)
           for (int c = 0; c < 3; ++c) bi[9 + 3 * a + c] += wi * dv[a] * e[c];
         if (j < n) {
-          double* bj = &b[kStride * (j - lo)];
+          double* bj = j < end ? (rows.load(j, tj), tj) : &b[kStride * (j - end)];
           for (int c = 0; c < 6; ++c) bj[c] += wj * r * mm[c];
           for (int c = 0; c < 3; ++c) bj[6 + c] += wj * dp * e[c];
           for (int a = 0; a < 3; ++a)
             for (int c = 0; c < 3; ++c) bj[9 + 3 * a + c] += wj * dv[a] * e[c];
+          if (bj == tj) rows.store(j, tj);
         }
       }
+      rows.store(i, bi);
     }
   }
 
-  auto gp = ps[F::pressure_gradient];
-  auto sr = ps[F::strain_rate];
-  auto sp = ps[F::spin];
-  auto kc = ps[F::kernel_correction];
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double s[kStride] = {};
     for (int t = 0; t < nt; ++t) {
       // A buffer not covering i holds exact zeros there: skipping it leaves every sum bitwise.
       const ThreadRange& tr = ws.range[static_cast<std::size_t>(t)];
-      if (i < tr.lo || i >= tr.hi) continue;
-      const double* bi = &ws.buf[static_cast<std::size_t>(t)][kStride * (i - tr.lo)];
+      if (i < tr.end || i >= tr.hi) continue;
+      const double* bi = &ws.buf[static_cast<std::size_t>(t)][kStride * (i - tr.end)];
       for (int c = 0; c < kStride; ++c) s[c] += bi[c];
     }
+    // Last, the owning thread's rows (the slabs cover only particles of later blocks).
+    double own[kStride];
+    rows.load(i, own);
+    for (int c = 0; c < kStride; ++c) s[c] += own[c];
     double inv[6] = {1, 1, 1, 0, 0, 0};
     if (!invert_sym(s, inv)) inv[0] = inv[1] = inv[2] = 1, inv[3] = inv[4] = inv[5] = 0;
     const double Mi[3][3] = {{inv[0], inv[3], inv[5]}, {inv[3], inv[1], inv[4]}, {inv[5], inv[4], inv[2]}};

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <span>
 
 #include "csph/contact/solid.hpp"
 #include "csph/physics/thread_range.hpp"
@@ -65,6 +66,21 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
   }
 }
 
+// A thread accumulates the rows of its own block straight into the rate columns (ax ay az drho de
+// vsig, loaded into and stored from a row of 6 doubles) and only the slab beyond its block into
+// its buffer; the reduction adds the slabs of earlier threads first, in thread order, so every sum
+// is grouped as with one full buffer per thread (performance.md 7.3).
+struct RateRows {
+  std::span<Vec3> a;
+  std::span<double> dr, de, vs;
+  void load(std::size_t i, double* r) const {
+    r[0] = a[i].x, r[1] = a[i].y, r[2] = a[i].z, r[3] = dr[i], r[4] = de[i], r[5] = vs[i];
+  }
+  void store(std::size_t i, const double* r) const {
+    a[i] = {r[0], r[1], r[2]}, dr[i] = r[3], de[i] = r[4], vs[i] = r[5];
+  }
+};
+
 template <class Kernel, bool Reconstruct, bool Correct, bool Solid, class Solver>
 PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
                      PairWorkspace& ws, Solver solve) {
@@ -89,6 +105,11 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
   if constexpr (Solid) S = ps[F::deviatoric_stress], sp = ps[F::spin];
 
   const int nt = omp_get_max_threads();
+  auto a = ps[F::acceleration];
+  auto drho = ps[F::density_rate];
+  auto de = ps[F::energy_rate];
+  auto vs = ps[F::signal_speed];
+  const RateRows rows{a, drho, de, vs};
   ws.buf.resize(static_cast<std::size_t>(nt));
   ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
   std::int64_t npairs = 0;
@@ -97,16 +118,22 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
   {
     const int t = omp_get_thread_num();
     std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
-    // The static block of `omp for schedule(static)`, with a buffer over [lo, hi) only.
+    // The static block of `omp for schedule(static)`: rows [lo, end) in the rate columns, the
+    // slab [end, hi) in the buffer.
     const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t);
     ws.range[static_cast<std::size_t>(t)] = tr;
-    const std::size_t lo = tr.lo;
-    b.assign(6 * (tr.hi - lo), 0.0);
+    const std::size_t end = tr.end;
+    b.assign(6 * (tr.hi - end), 0.0);
+    for (std::size_t i = tr.lo; i < end; ++i) {
+      a[i] = Vec3{};
+      drho[i] = de[i] = vs[i] = 0.0;
+    }
     // Layout per particle: ax ay az drho de vsig.
-    for (std::size_t i = tr.lo; i < tr.end; ++i) {
+    for (std::size_t i = tr.lo; i < end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
       const double rhoi = rho[i], hi = h[i], mi = m[i];
-      double* bi = &b[6 * (i - lo)];
+      double bi[6], tj[6];
+      rows.load(i, bi);
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
         const Vec3 d = x[j] - xi;
@@ -148,10 +175,11 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         const double vsig = std::max(c[i], c[j]) + std::max(s[i], s[j]) * std::max(0.0, ul - ur);
         if constexpr (Solid) {
           if (solid) {
+            double* bj = j >= n ? nullptr : j < end ? (rows.load(j, tj), tj) : &b[6 * (j - end)];
             solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi,
                                 m[j], S[i], S[j], sr[i], sr[j], sp[i], sp[j],
-                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], bi,
-                                j < n ? &b[6 * (j - lo)] : nullptr);
+                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], bi, bj);
+            if (bj == tj) rows.store(j, tj);
             continue;
           }
         }
@@ -176,22 +204,20 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         bi[4] += mj * fp * wi;
         bi[5] = std::max(bi[5], vsig);
         if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
-          double* bj = &b[6 * (j - lo)];
+          double* bj = j < end ? (rows.load(j, tj), tj) : &b[6 * (j - end)];
           bj[0] += mi * fp * G.x;
           bj[1] += mi * fp * G.y;
           bj[2] += mi * fp * G.z;
           bj[3] += mi * wj * f * rho[j] * rho[j];
           bj[4] += mi * fp * wj;
           bj[5] = std::max(bj[5], vsig);
+          if (bj == tj) rows.store(j, tj);
         }
       }
+      rows.store(i, bi);
     }
   }
 
-  auto a = ps[F::acceleration];
-  auto drho = ps[F::density_rate];
-  auto de = ps[F::energy_rate];
-  auto vs = ps[F::signal_speed];
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 ai{};
@@ -199,13 +225,18 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
     for (int t = 0; t < nt; ++t) {
       // A buffer not covering i holds exact zeros there: skipping it leaves every sum bitwise.
       const ThreadRange& tr = ws.range[static_cast<std::size_t>(t)];
-      if (i < tr.lo || i >= tr.hi) continue;
-      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * (i - tr.lo)];
+      if (i < tr.end || i >= tr.hi) continue;
+      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * (i - tr.end)];
       ai += Vec3{bi[0], bi[1], bi[2]};
       dr += bi[3];
       dee += bi[4];
       vm = std::max(vm, bi[5]);
     }
+    // Last, the owning thread's rows (the slabs cover only particles of later blocks).
+    ai += a[i];
+    dr += drho[i];
+    dee += de[i];
+    vm = std::max(vm, vs[i]);
     a[i] = ai;
     drho[i] = dr;
     de[i] = dee;

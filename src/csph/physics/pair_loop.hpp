@@ -34,7 +34,8 @@ struct PairStats {
 
 // Per-thread accumulation buffers, kept between calls to avoid reallocation.
 struct PairWorkspace {
-  // Per thread: 6 (pair loop) or 18 (gradients) doubles per particle of its range [lo, hi).
+  // Per thread: 6 (pair loop) or 18 (gradients) doubles per particle of the slab [end, hi) beyond
+  // its own block; the block itself accumulates in the output columns.
   std::vector<std::vector<double>> buf;
   std::vector<ThreadRange> range;  // per thread, set by the last pass
 };

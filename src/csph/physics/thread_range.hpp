@@ -3,7 +3,8 @@
 // range). The pair loop and the gradients pass walk the half list with a static split of the owned
 // particles over the threads. A thread writes to its own block [lo, end) and to owned partners
 // j > i of its list entries, so its accumulation buffer needs only [lo, hi) with hi one past the
-// largest such j: the block plus a thin slab beyond it (the particles are sorted by cell).
+// largest such j: the block plus a thin slab beyond it (the particles are sorted by cell). The
+// block's own rows accumulate in the output columns, so the buffer holds only the slab [end, hi).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
