@@ -276,11 +276,13 @@ int run(const Args& a) {
   fmt::print("  store capacity incl. ghosts (capacity_bytes / N): {:.0f} B\n", store_b);
   fmt::print("  neighbour list (pairs*4 + offsets*8): {:.0f} B\n", nl_b);
   fmt::print("  fields + neighbour list: {:.0f} B\n", field_b + nl_b);
-  // PairWorkspace is private to the simulation; at commit 571e3e0 it holds, per thread, 6 doubles
-  // per owned particle (pair loop) or 18 when the gradient pass runs (same buffer, kept).
+  // PairWorkspace is private to the simulation. Since 5ff6211 a thread accumulates its own block in
+  // the output columns and buffers only the slab beyond it (6 or 18 doubles per slab particle).
   const int ws_b = (a.reconstruction == "muscl" || a.kernel_correction) ? 144 : 48;
-  fmt::print("  accumulation buffers (estimate, not measured): {} threads x {} B = {} B\n", threads,
-             ws_b, threads * ws_b);
+  fmt::print(
+      "  accumulation buffers (not measured): none at 1 thread; per further thread {} B per "
+      "particle of its slab (about two cell layers)\n",
+      ws_b);
   fmt::print(
       "  RSS now / N: {:.0f} B; peak RSS / N: {:.0f} B; (peak RSS - RSS at start) / N: "
       "{:.0f} B\n",

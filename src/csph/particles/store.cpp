@@ -1,6 +1,9 @@
 #include "csph/particles/store.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 namespace csph {
 
@@ -112,15 +115,25 @@ void ParticleStore::permute_owned(std::span<const std::int32_t> perm) {
   for (int k = 0; k < kFieldCount; ++k) {
     if (!enabled_[k]) continue;
     // Gather through a scratch copy of the owned part and write back in place: the column keeps
-    // its allocation (owned + ghosts), so a rebuild neither reallocates nor page-faults it.
+    // its allocation (owned + ghosts), so a rebuild neither reallocates nor page-faults it. One
+    // 4- or 8-byte component at a time, so the scratch holds 8 B per particle, not sizeof(T)
+    // (48 B for a tensor column; performance.md section 3). Pure data movement: bitwise the same.
     std::visit(
         [&](auto& v) {
           using T = typename std::remove_reference_t<decltype(v)>::value_type;
-          const std::size_t bytes = n_owned_ * sizeof(T);
+          using U = std::conditional_t<sizeof(T) % 8 == 0, std::uint64_t, std::uint32_t>;
+          static_assert(sizeof(T) % sizeof(U) == 0);
+          constexpr std::size_t K = sizeof(T) / sizeof(U);
+          const std::size_t bytes = n_owned_ * sizeof(U);
           if (scratch_.size() < bytes) scratch_.resize(bytes);
-          T* tmp = reinterpret_cast<T*>(scratch_.data());
-          std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n_owned_), tmp);
-          for (std::size_t i = 0; i < n_owned_; ++i) v[i] = tmp[perm[i]];
+          U* tmp = reinterpret_cast<U*>(scratch_.data());
+          auto* w = reinterpret_cast<std::byte*>(v.data());
+          for (std::size_t c = 0; c < K; ++c) {
+            for (std::size_t i = 0; i < n_owned_; ++i)
+              std::memcpy(&tmp[i], w + (i * K + c) * sizeof(U), sizeof(U));
+            for (std::size_t i = 0; i < n_owned_; ++i)
+              std::memcpy(w + (i * K + c) * sizeof(U), &tmp[perm[i]], sizeof(U));
+          }
           v.resize(n_owned_);
         },
         cols_[k]);
