@@ -66,6 +66,12 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   auto sp = ps[F::spin];
   auto kc = ps[F::kernel_correction];
   const SumRows rows{kc, sr, gp, sp};
+  // The columns as plain doubles (as in analysis/probes.cpp) for the mirrored terms of own rows.
+  static_assert(sizeof(SymTensor3) == 6 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
+  double* const kcd = reinterpret_cast<double*>(kc.data());
+  double* const gpd = reinterpret_cast<double*>(gp.data());
+  double* const srd = reinterpret_cast<double*>(sr.data());
+  double* const spd = reinterpret_cast<double*>(sp.data());
   ws.buf.resize(static_cast<std::size_t>(nt));
   ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
 
@@ -84,7 +90,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
     for (std::size_t i = tr.lo; i < end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
       const double hi = h[i], pi = p[i], Vi = m[i] / rho[i];
-      double bi[kStride], tj[kStride];
+      double bi[kStride];
       rows.load(i, bi);
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
@@ -107,12 +113,20 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
         for (int a = 0; a < 3; ++a)
           for (int c = 0; c < 3; ++c) bi[9 + 3 * a + c] += wi * dv[a] * e[c];
         if (j < n) {
-          double* bj = j < end ? (rows.load(j, tj), tj) : &b[kStride * (j - end)];
-          for (int c = 0; c < 6; ++c) bj[c] += wj * r * mm[c];
-          for (int c = 0; c < 3; ++c) bj[6 + c] += wj * dp * e[c];
+          // Own row: straight into the columns (M, G_p, K[0..5], K[6..8]); else the slab buffer.
+          const bool own = j < end;
+          double* const bj = own ? nullptr : &b[kStride * (j - end)];
+          double* const pm = own ? kcd + 6 * j : bj;
+          double* const pg = own ? gpd + 3 * j : bj + 6;
+          double* const pk = own ? srd + 6 * j : bj + 9;
+          double* const pk2 = own ? spd + 3 * j : bj + 15;
+          for (int c = 0; c < 6; ++c) pm[c] += wj * r * mm[c];
+          for (int c = 0; c < 3; ++c) pg[c] += wj * dp * e[c];
           for (int a = 0; a < 3; ++a)
-            for (int c = 0; c < 3; ++c) bj[9 + 3 * a + c] += wj * dv[a] * e[c];
-          if (bj == tj) rows.store(j, tj);
+            for (int c = 0; c < 3; ++c) {
+              const int q = 3 * a + c;
+              (q < 6 ? pk[q] : pk2[q - 6]) += wj * dv[a] * e[c];
+            }
         }
       }
       rows.store(i, bi);

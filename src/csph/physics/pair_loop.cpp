@@ -110,6 +110,8 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
   auto de = ps[F::energy_rate];
   auto vs = ps[F::signal_speed];
   const RateRows rows{a, drho, de, vs};
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  double* const ad = reinterpret_cast<double*>(a.data());  // as in analysis/probes.cpp
   ws.buf.resize(static_cast<std::size_t>(nt));
   ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
   std::int64_t npairs = 0;
@@ -204,14 +206,19 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         bi[4] += mj * fp * wi;
         bi[5] = std::max(bi[5], vsig);
         if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
-          double* bj = j < end ? (rows.load(j, tj), tj) : &b[6 * (j - end)];
-          bj[0] += mi * fp * G.x;
-          bj[1] += mi * fp * G.y;
-          bj[2] += mi * fp * G.z;
-          bj[3] += mi * wj * f * rho[j] * rho[j];
-          bj[4] += mi * fp * wj;
-          bj[5] = std::max(bj[5], vsig);
-          if (bj == tj) rows.store(j, tj);
+          // Own row: straight into the rate columns; else the slab buffer.
+          const bool own = j < end;
+          double* const bj = own ? nullptr : &b[6 * (j - end)];
+          double* const pa = own ? ad + 3 * j : bj;
+          double& bj3 = own ? drho[j] : bj[3];
+          double& bj4 = own ? de[j] : bj[4];
+          double& bj5 = own ? vs[j] : bj[5];
+          pa[0] += mi * fp * G.x;
+          pa[1] += mi * fp * G.y;
+          pa[2] += mi * fp * G.z;
+          bj3 += mi * wj * f * rho[j] * rho[j];
+          bj4 += mi * fp * wj;
+          bj5 = std::max(bj5, vsig);
         }
       }
       rows.store(i, bi);
