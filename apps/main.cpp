@@ -1,6 +1,7 @@
 // The csph command (design.md section 4): run, check, restart, materials, analyze.
 // Exit status: 0 done; 1 bad input (nothing run); 2 runtime failure; 3 interrupted.
 #include <fmt/format.h>
+#include <malloc.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -116,6 +117,10 @@ std::string restart_dir(const std::string& ckpt) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Large blocks (the neighbour rebuild's temporaries) get their own mappings and go back to the
+  // OS when freed, rather than staying on the heap: resident 779 -> 670 B/particle at 10^6
+  // (docs/performance.md section 3.0). The default threshold is dynamic and grows to 32 MB.
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
   CLI::App app{fmt::format("csph {}: 3-D contact-SPH shock physics", build::version)};
   app.require_subcommand(1);
   app.set_version_flag("--version", fmt::format("csph {} (git {})", build::version, build::git));

@@ -16,6 +16,7 @@
 // A plain main (no Google Benchmark harness): one fixed run, printed as "key: value" lines and a
 // final "RESULT" line that is easy to collect into a table.
 #include <fmt/format.h>
+#include <malloc.h>
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -302,6 +303,10 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Large blocks (the neighbour rebuild's temporaries) get their own mappings and go back to the
+  // OS when freed, rather than staying on the heap: resident 779 -> 670 B/particle at 10^6
+  // (docs/performance.md section 3.0). The default threshold is dynamic and grows to 32 MB.
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
   const Args a = parse_args(argc, argv);
   try {
     return run(a);
