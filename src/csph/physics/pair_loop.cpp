@@ -3,8 +3,10 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <span>
 
 #include "csph/contact/solid.hpp"
+#include "csph/physics/thread_range.hpp"
 
 namespace csph {
 
@@ -26,7 +28,7 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
                        const SymTensor3& Si, const SymTensor3& Sj, const SymTensor3& Di,
                        const SymTensor3& Dj, const Vec3& wi, const Vec3& wj, double Gi,
                        double Gj, const SymTensor3& Ki, const SymTensor3& Kj, bool mean_continuity,
-                       double* bi, std::vector<double>& b) {
+                       double* bi, double* bj) {
   using contact::tangential;
   // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). A
   // ghost carries the transformed spin (det(R) R w), so the pair (i, j') across a periodic face
@@ -57,7 +59,6 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
   bi[4] += mj * f * ei;
   bi[5] = std::max(bi[5], vsig);
   if (j < n) {
-    double* bj = &b[6 * j];
     bj[0] -= mi * f * T.x;
     bj[1] -= mi * f * T.y;
     bj[2] -= mi * f * T.z;
@@ -66,6 +67,21 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
     bj[5] = std::max(bj[5], vsig);
   }
 }
+
+// A thread accumulates the rows of its own block straight into the rate columns (ax ay az drho de
+// vsig, loaded into and stored from a row of 6 doubles) and only the slab beyond its block into
+// its buffer; the reduction adds the slabs of earlier threads first, in thread order, so every sum
+// is grouped as with one full buffer per thread (performance.md 7.3).
+struct RateRows {
+  std::span<Vec3> a;
+  std::span<double> dr, de, vs;
+  void load(std::size_t i, double* r) const {
+    r[0] = a[i].x, r[1] = a[i].y, r[2] = a[i].z, r[3] = dr[i], r[4] = de[i], r[5] = vs[i];
+  }
+  void store(std::size_t i, const double* r) const {
+    a[i] = {r[0], r[1], r[2]}, dr[i] = r[3], de[i] = r[4], vs[i] = r[5];
+  }
+};
 
 template <class Kernel, bool Reconstruct, bool Correct, bool Solid, class Solver>
 PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
@@ -91,20 +107,37 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
   if constexpr (Solid) S = ps[F::deviatoric_stress], sp = ps[F::spin];
 
   const int nt = omp_get_max_threads();
+  auto a = ps[F::acceleration];
+  auto drho = ps[F::density_rate];
+  auto de = ps[F::energy_rate];
+  auto vs = ps[F::signal_speed];
+  const RateRows rows{a, drho, de, vs};
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  double* const ad = reinterpret_cast<double*>(a.data());  // as in analysis/probes.cpp
   ws.buf.resize(static_cast<std::size_t>(nt));
+  ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
   std::int64_t npairs = 0;
 
 #pragma omp parallel reduction(+ : npairs)
   {
     const int t = omp_get_thread_num();
     std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
-    b.assign(6 * n, 0.0);
+    // The static block of `omp for schedule(static)`: rows [lo, end) in the rate columns, the
+    // slab [end, hi) in the buffer.
+    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t);
+    ws.range[static_cast<std::size_t>(t)] = tr;
+    const std::size_t end = tr.end;
+    b.assign(6 * (tr.hi - end), 0.0);
+    for (std::size_t i = tr.lo; i < end; ++i) {
+      a[i] = Vec3{};
+      drho[i] = de[i] = vs[i] = 0.0;
+    }
     // Layout per particle: ax ay az drho de vsig.
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = tr.lo; i < end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
       const double rhoi = rho[i], hi = h[i], mi = m[i];
-      double* bi = &b[6 * i];
+      double bi[6], tj[6];
+      rows.load(i, bi);
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
         const Vec3 d = x[j] - xi;
@@ -146,9 +179,11 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         const double vsig = std::max(c[i], c[j]) + std::max(s[i], s[j]) * std::max(0.0, ul - ur);
         if constexpr (Solid) {
           if (solid) {
+            double* bj = j >= n ? nullptr : j < end ? (rows.load(j, tj), tj) : &b[6 * (j - end)];
             solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi,
                                 m[j], S[i], S[j], sr[i], sr[j], sp[i], sp[j],
-                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], opt.mean_continuity, bi, b);
+                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], opt.mean_continuity, bi, bj);
+            if (bj == tj) rows.store(j, tj);
             continue;
           }
         }
@@ -179,33 +214,44 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         bi[4] += mj * fp * wi;
         bi[5] = std::max(bi[5], vsig);
         if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
-          double* bj = &b[6 * j];
-          bj[0] += mi * fp * G.x;
-          bj[1] += mi * fp * G.y;
-          bj[2] += mi * fp * G.z;
-          bj[3] += mi * cj * f * rho[j] * rho[j];
-          bj[4] += mi * fp * wj;
-          bj[5] = std::max(bj[5], vsig);
+          // Own row: straight into the rate columns; else the slab buffer.
+          const bool own = j < end;
+          double* const bj = own ? nullptr : &b[6 * (j - end)];
+          double* const pa = own ? ad + 3 * j : bj;
+          double& bj3 = own ? drho[j] : bj[3];
+          double& bj4 = own ? de[j] : bj[4];
+          double& bj5 = own ? vs[j] : bj[5];
+          pa[0] += mi * fp * G.x;
+          pa[1] += mi * fp * G.y;
+          pa[2] += mi * fp * G.z;
+          bj3 += mi * cj * f * rho[j] * rho[j];
+          bj4 += mi * fp * wj;
+          bj5 = std::max(bj5, vsig);
         }
       }
+      rows.store(i, bi);
     }
   }
 
-  auto a = ps[F::acceleration];
-  auto drho = ps[F::density_rate];
-  auto de = ps[F::energy_rate];
-  auto vs = ps[F::signal_speed];
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 ai{};
     double dr = 0, dee = 0, vm = c[i];
     for (int t = 0; t < nt; ++t) {
-      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * i];
+      // A buffer not covering i holds exact zeros there: skipping it leaves every sum bitwise.
+      const ThreadRange& tr = ws.range[static_cast<std::size_t>(t)];
+      if (i < tr.end || i >= tr.hi) continue;
+      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * (i - tr.end)];
       ai += Vec3{bi[0], bi[1], bi[2]};
       dr += bi[3];
       dee += bi[4];
       vm = std::max(vm, bi[5]);
     }
+    // Last, the owning thread's rows (the slabs cover only particles of later blocks).
+    ai += a[i];
+    dr += drho[i];
+    dee += de[i];
+    vm = std::max(vm, vs[i]);
     a[i] = ai;
     drho[i] = dr;
     de[i] = dee;
