@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The one test command (design.md section 7): installs what is missing, builds Release, runs
+# The one test command (design.md section 7): installs what is missing, checks the formatting
+# (scripts/format.sh --check), builds Release, runs
 # ctest (labels unit, mpi, verification; "long" and "known_failure" are excluded), then builds the unit tests with
 # ASan+UBSan and runs them.
 set -euo pipefail
@@ -7,6 +8,9 @@ cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 start=$(date +%s)
+
+echo "== clang-format check"
+scripts/format.sh --check
 
 echo "== Release build"
 scripts/build.sh build

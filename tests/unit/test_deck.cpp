@@ -284,9 +284,10 @@ TEST(DeckErrors, OtherSections) {
                    "[[boundaries]]\nkind = \"periodic\"\naxis = \"x\"\nlo = 0\nhi = 1\n"
                    "[[boundaries]]\nkind = \"periodic\"\naxis = \"x\"\nlo = 0\nhi = 2\n",
                {"test.toml:19:", "boundaries.1.axis", "already given"});
-  expect_error(base + "[[boundaries]]\nkind = \"periodic\"\naxis = \"y\"\nlo = 0\nhi = 0.5\n",
-               {"test.toml:16:", "boundaries.0.hi", "bodies.0 (material 'lead') spans [0, 1] along y",
-                "outside the periodic box [0, 0.5]"});
+  expect_error(
+      base + "[[boundaries]]\nkind = \"periodic\"\naxis = \"y\"\nlo = 0\nhi = 0.5\n",
+      {"test.toml:16:", "boundaries.0.hi", "bodies.0 (material 'lead') spans [0, 1] along y",
+       "outside the periodic box [0, 0.5]"});
   expect_error(base + "[[boundaries]]\nkind = \"periodic\"\naxis = \"z\"\nlo = 0.2\nhi = 1\n",
                {"boundaries.0.lo", "outside the periodic box"});
   expect_error(base + "[[boundaries]]\nkind = \"mirror\"\n", {"boundaries.0.kind", "'mirror'"});

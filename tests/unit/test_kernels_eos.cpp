@@ -31,8 +31,12 @@ void check_kernel() {
   EXPECT_EQ(K::grad(R * 1.01, h), 0.0);
 }
 
-TEST(Kernels, CubicSplineNormalisedWithConsistentGradient) { check_kernel<kernels::CubicSpline>(); }
-TEST(Kernels, WendlandC2NormalisedWithConsistentGradient) { check_kernel<kernels::WendlandC2>(); }
+TEST(Kernels, CubicSplineNormalisedWithConsistentGradient) {
+  check_kernel<kernels::CubicSpline>();
+}
+TEST(Kernels, WendlandC2NormalisedWithConsistentGradient) {
+  check_kernel<kernels::WendlandC2>();
+}
 
 // c^2 must equal dp/drho along an isentrope (de = p/rho^2 drho), for every library set.
 TEST(Eos, SoundSpeedIsIsentropicDerivative) {

@@ -71,7 +71,8 @@ TEST(NeighborList, PeriodicGhostsGiveEveryMinimumImagePair) {
   random_cloud(1500, x, r, 4, 0.05, 0.05);
   for (auto& p : x) p.z *= 2.0;
   std::vector<BoundarySpec> b(3);
-  for (int k = 0; k < 3; ++k) b[k].kind = BoundarySpec::Kind::periodic, b[k].axis = k, b[k].lo = 0, b[k].hi = 1;
+  for (int k = 0; k < 3; ++k)
+    b[k].kind = BoundarySpec::Kind::periodic, b[k].axis = k, b[k].lo = 0, b[k].hi = 1;
   HaloPlan plan;
   build_boundary_ghosts(b, x, 2 * 0.05, plan);
   std::vector<Vec3> all = x;

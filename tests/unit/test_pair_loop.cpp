@@ -34,7 +34,8 @@ void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel,
   std::uniform_real_distribution<double> U(-1, 1);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     // Arbitrary symmetric corrections and slopes: conservation must not depend on them.
-    ps[F::kernel_correction][i] = {1 + 0.3 * U(g), 1 + 0.3 * U(g), 1 + 0.3 * U(g), 0.2 * U(g), 0.2 * U(g), 0.2 * U(g)};
+    ps[F::kernel_correction][i] = {1 + 0.3 * U(g), 1 + 0.3 * U(g), 1 + 0.3 * U(g),
+                                   0.2 * U(g),     0.2 * U(g),     0.2 * U(g)};
     ps[F::pressure_gradient][i] = {U(g), U(g), U(g)};
     ps[F::strain_rate][i] = {U(g), U(g), U(g), U(g), U(g), U(g)};
   }

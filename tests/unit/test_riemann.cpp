@@ -10,7 +10,8 @@ namespace {
 // Oracle: bisection on the difference of the two wave curves (physics-notes section 4, caution 3).
 Star bisect(const Side& L, const Side& R) {
   const double umax = L.u + L.c / (2 * L.s), umin = R.u - R.c / (2 * R.s);
-  const double plmin = L.p - L.rho * L.c * L.c / (4 * L.s), prmin = R.p - R.rho * R.c * R.c / (4 * R.s);
+  const double plmin = L.p - L.rho * L.c * L.c / (4 * L.s),
+               prmin = R.p - R.rho * R.c * R.c / (4 * R.s);
   auto PL = [&](double u) { return plmin - L.rho * L.s * std::abs(u - umax) * (u - umax); };
   auto PR = [&](double u) { return prmin + R.rho * R.s * std::abs(u - umin) * (u - umin); };
   double lo = std::min({L.u, R.u, umin, umax}) - 100, hi = std::max({L.u, R.u, umin, umax}) + 100;
@@ -46,7 +47,8 @@ TEST(Dukowicz, MirrorSymmetry) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-3, 3), P(-5, 50), C(0.5, 8), S(0.8, 2.0), Rh(0.5, 12);
   for (int k = 0; k < 20000; ++k) {
-    const Side L{Rh(rng), U(rng), P(rng), C(rng), S(rng)}, R{Rh(rng), U(rng), P(rng), C(rng), S(rng)};
+    const Side L{Rh(rng), U(rng), P(rng), C(rng), S(rng)},
+        R{Rh(rng), U(rng), P(rng), C(rng), S(rng)};
     const Star a = dukowicz(L, R);
     const Side Lm{R.rho, -R.u, R.p, R.c, R.s}, Rm{L.rho, -L.u, L.p, L.c, L.s};
     const Star b = dukowicz(Lm, Rm);
@@ -59,7 +61,8 @@ TEST(Dukowicz, AgreesWithBisectionOracle) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(-3, 3), P(-5, 50), C(0.0, 8), S(0.8, 2.0), Rh(0.5, 12);
   for (int k = 0; k < 50000; ++k) {
-    const Side L{Rh(rng), U(rng), P(rng), C(rng), S(rng)}, R{Rh(rng), U(rng), P(rng), C(rng), S(rng)};
+    const Side L{Rh(rng), U(rng), P(rng), C(rng), S(rng)},
+        R{Rh(rng), U(rng), P(rng), C(rng), S(rng)};
     const Star a = dukowicz(L, R), b = bisect(L, R);
     ASSERT_NEAR(a.u, b.u, 1e-8 * (1 + std::abs(b.u))) << k;
     ASSERT_NEAR(a.p, b.p, 1e-7 * (1 + std::abs(b.p))) << k;

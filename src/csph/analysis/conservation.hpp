@@ -7,10 +7,10 @@
 namespace csph {
 
 struct Totals {
-  double mass = 0;          // mg
-  Vec3 momentum{};          // mg km/s
-  double kinetic = 0;       // J (mg mm^2/us^2)
-  double internal = 0;      // J
+  double mass = 0;      // mg
+  Vec3 momentum{};      // mg km/s
+  double kinetic = 0;   // J (mg mm^2/us^2)
+  double internal = 0;  // J
   double energy() const { return kinetic + internal; }
 };
 

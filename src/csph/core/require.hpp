@@ -19,12 +19,13 @@ class RuntimeFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-[[noreturn]] void require_failed(const char* expr, const char* file, int line, const std::string& msg);
+[[noreturn]] void require_failed(const char* expr, const char* file, int line,
+                                 const std::string& msg);
 
 }  // namespace csph
 
-#define CSPH_REQUIRE(cond, msg)                                          \
-  do {                                                                   \
+#define CSPH_REQUIRE(cond, msg)                                            \
+  do {                                                                     \
     if (!(cond)) ::csph::require_failed(#cond, __FILE__, __LINE__, (msg)); \
   } while (0)
 

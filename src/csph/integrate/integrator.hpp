@@ -30,7 +30,7 @@ struct IntegratorOptions {
 
 struct DtVote {
   double dt = 0;
-  std::string limiter;   // "cfl", "density", "growth", "dt_max", "output"
+  std::string limiter;         // "cfl", "density", "growth", "dt_max", "output"
   std::int64_t particle = -1;  // particle id of the limiting particle (-1 if none)
 };
 

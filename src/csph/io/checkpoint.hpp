@@ -4,9 +4,10 @@
 //
 // A checkpoint file has the snapshot layout (snapshot.hpp) with root attribute
 // csph_file = "checkpoint", holds every enabled field whose role is evolved or rate in addition
-// to the output fields, the neighbour-list build state (role list), and a group /state with three subgroups whose attributes are the maps of
-// CheckpointState: /state/scalars (f64), /state/integers (i64), /state/strings (UTF-8 strings).
-// Doubles are stored as native IEEE doubles, so they read back bit for bit.
+// to the output fields, the neighbour-list build state (role list), and a group /state with three
+// subgroups whose attributes are the maps of CheckpointState: /state/scalars (f64), /state/integers
+// (i64), /state/strings (UTF-8 strings). Doubles are stored as native IEEE doubles, so they read
+// back bit for bit.
 #include <cstdint>
 #include <map>
 #include <string>

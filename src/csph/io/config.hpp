@@ -16,21 +16,21 @@ struct MetaSpec {
 };
 
 struct RunSpec {
-  double t_end = 0;          // us (required)
-  double cfl = 0.3;          // Courant number of the time-step vote
-  std::string kernel = "wendland_c2";  // "wendland_c2" | "cubic_spline"
-  std::string riemann = "dukowicz";    // "dukowicz" | "acoustic"
+  double t_end = 0;                      // us (required)
+  double cfl = 0.3;                      // Courant number of the time-step vote
+  std::string kernel = "wendland_c2";    // "wendland_c2" | "cubic_spline"
+  std::string riemann = "dukowicz";      // "dukowicz" | "acoustic"
   std::string reconstruction = "muscl";  // "muscl" | "none" (first order)
   bool kernel_correction = true;         // kernel-gradient correction of the pair terms (E37)
   std::string continuity = "riemann";    // "riemann" (u*, E30) | "mean" (pair-mean velocity, E47)
-  double h_factor = 1.2;     // h = h_factor * (m/rho)^(1/3)
-  double neighbor_skin = 0.1;  // Verlet skin, fraction of h
-  double dt_initial = 0;     // 0: from the CFL vote
-  double dt_max = 1e30;      // us
-  double dt_growth = 1.25;   // dt_new <= dt_growth * dt_old
-  double density_change = 0.05;  // |drho/rho| per step <= this
-  long max_steps = 0;        // 0: no limit
-  int threads = 0;           // 0: OpenMP default
+  double h_factor = 1.2;                 // h = h_factor * (m/rho)^(1/3)
+  double neighbor_skin = 0.1;            // Verlet skin, fraction of h
+  double dt_initial = 0;                 // 0: from the CFL vote
+  double dt_max = 1e30;                  // us
+  double dt_growth = 1.25;               // dt_new <= dt_growth * dt_old
+  double density_change = 0.05;          // |drho/rho| per step <= this
+  long max_steps = 0;                    // 0: no limit
+  int threads = 0;                       // 0: OpenMP default
 };
 
 struct OutputSpec {
@@ -43,16 +43,16 @@ struct OutputSpec {
 };
 
 struct ProbeSpec {
-  std::string name;              // column prefix in probes.csv (default probe<N>)
-  std::string kind = "tracer";   // "tracer": follows the particle nearest to position at t = 0
-                                 // "interface": averages the first layer of `material` at the
-                                 // plane through position with normal `normal` (VISAR-like)
+  std::string name;             // column prefix in probes.csv (default probe<N>)
+  std::string kind = "tracer";  // "tracer": follows the particle nearest to position at t = 0
+                                // "interface": averages the first layer of `material` at the
+                                // plane through position with normal `normal` (VISAR-like)
   Vec3 position{};
   std::vector<std::string> fields = {"velocity", "pressure"};
-  double every = 0;              // us between samples, 0: every step
-  std::string material;          // interface: the window material
-  Vec3 normal{1, 0, 0};          // interface: unit normal pointing into the window material
-  double radius = 1e300;         // interface: lateral radius of the averaged patch, mm
+  double every = 0;       // us between samples, 0: every step
+  std::string material;   // interface: the window material
+  Vec3 normal{1, 0, 0};   // interface: unit normal pointing into the window material
+  double radius = 1e300;  // interface: lateral radius of the averaged patch, mm
 };
 
 // [[detonators]]: at `time` the explosive particles within `radius` of `position` (the nearest

@@ -37,9 +37,10 @@ void read_meta(const Table& root, SimulationConfig& c) {
 }
 
 void read_run(const Table& root, SimulationConfig& c) {
-  const Table t = root.table(
-      "run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction", "continuity", "h_factor", "neighbor_skin", "dt_initial",
-              "dt_max", "dt_growth", "density_change", "max_steps", "threads"});
+  const Table t =
+      root.table("run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction",
+                         "continuity", "h_factor", "neighbor_skin", "dt_initial", "dt_max",
+                         "dt_growth", "density_change", "max_steps", "threads"});
   RunSpec& r = c.run;
   r.t_end = t.number("t_end", kPositive);
   r.cfl = t.number("cfl", r.cfl, Range{0.0, 1.0, true, false});
@@ -99,10 +100,9 @@ SimulationConfig parse_deck(std::string_view text, const std::string& source_nam
 
   SimulationConfig c;
   c.deck_path = source_name;
-  const Table top(
-      source_name, root, "",
-      {"meta", "run", "output", "materials", "bodies", "boundaries", "energy_sources", "probes",
-       "detonators"});
+  const Table top(source_name, root, "",
+                  {"meta", "run", "output", "materials", "bodies", "boundaries", "energy_sources",
+                   "probes", "detonators"});
   read_meta(top, c);
   read_run(top, c);
   read_output(top, c);

@@ -52,9 +52,12 @@ std::string emit_resolved(const SimulationConfig& c) {
   kv(o, "cfl", num(r.cfl));
   kv(o, "kernel", toml_quote(r.kernel));
   kv(o, "riemann", toml_quote(r.riemann));
-  kv(o, "reconstruction", toml_quote(r.reconstruction), "muscl: limited linear states at the contact");
-  kv(o, "kernel_correction", r.kernel_correction ? "true" : "false", "pair gradients with (M_i^-1 + M_j^-1)/2");
-  kv(o, "continuity", toml_quote(r.continuity), "riemann: u* (E30); mean: pair-mean velocity (E47)");
+  kv(o, "reconstruction", toml_quote(r.reconstruction),
+     "muscl: limited linear states at the contact");
+  kv(o, "kernel_correction", r.kernel_correction ? "true" : "false",
+     "pair gradients with (M_i^-1 + M_j^-1)/2");
+  kv(o, "continuity", toml_quote(r.continuity),
+     "riemann: u* (E30); mean: pair-mean velocity (E47)");
   kv(o, "h_factor", num(r.h_factor));
   kv(o, "neighbor_skin", num(r.neighbor_skin), "fraction of h");
   kv(o, "dt_initial", num(r.dt_initial), "us, 0: from the CFL vote");

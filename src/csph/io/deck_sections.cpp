@@ -79,9 +79,9 @@ MaterialSpec read_material(const std::string& file, const std::string& name,
   std::vector<std::string> allowed = {"library", "eos", "strength"};
   for (const auto& s : specs) allowed.push_back(s.name);
   const Table t(file, *tp, path, allowed,
-                strength ? fmt::format("not a parameter of eos '{}' or strength '{}'", model,
-                                       *strength)
-                         : fmt::format("not a parameter of eos '{}' (no strength model)", model));
+                strength
+                    ? fmt::format("not a parameter of eos '{}' or strength '{}'", model, *strength)
+                    : fmt::format("not a parameter of eos '{}' (no strength model)", model));
 
   std::vector<std::pair<std::string, double>> overrides;
   for (const auto& s : specs) {
@@ -279,7 +279,8 @@ void read_probes(const Table& root, SimulationConfig& c) {
       std::vector<std::string> names;
       for (const auto& m : c.materials) names.push_back(m.def.name);
       if (c.material_id(*mat) < 0)
-        b.fail_at("material", fmt::format("unknown material '{}'{}", *mat, did_you_mean(*mat, names)));
+        b.fail_at("material",
+                  fmt::format("unknown material '{}'{}", *mat, did_you_mean(*mat, names)));
       s.material = *mat;
       s.normal = unit_vector(b, "normal", b.vec3("normal", s.normal));
       s.radius = b.number("radius", s.radius, kPositive);

@@ -13,10 +13,10 @@ namespace csph {
 
 // What the pair loop needs from an EOS at one particle.
 struct EosResult {
-  double p = 0;  // pressure, GPa
-  double c = 0;  // Eulerian sound speed, km/s
-  double s = 1;  // Us-up slope for the Dukowicz solver (dimensionless, > 0)
-  double T = 0;  // temperature, K (0 where the EOS has none)
+  double p = 0;             // pressure, GPa
+  double c = 0;             // Eulerian sound speed, km/s
+  double s = 1;             // Us-up slope for the Dukowicz solver (dimensionless, > 0)
+  double T = 0;             // temperature, K (0 where the EOS has none)
   double p_floor = -1e300;  // lowest contact pressure: 0 for a gas (no tension), -T for a solid
 };
 

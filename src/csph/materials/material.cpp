@@ -24,8 +24,8 @@ std::vector<int> Material::required_fields() const {
   if (eos_->has_temperature()) f.push_back(F::temperature.index);
   if (p_cav_ > 0) f.push_back(F::tensile_failed.index);
   if (strength_) {
-    for (int k : {F::deviatoric_stress.index, F::deviatoric_stress_rate.index,
-                  F::stress_half.index, F::equivalent_stress.index, F::plastic_strain.index})
+    for (int k : {F::deviatoric_stress.index, F::deviatoric_stress_rate.index, F::stress_half.index,
+                  F::equivalent_stress.index, F::plastic_strain.index})
       f.push_back(k);
     for (int k : strength_->extra_fields()) f.push_back(k);
   }
@@ -90,10 +90,10 @@ MaterialDef resolve_material(const std::string& name, const std::string& library
     bool known = false;
     for (const auto& s : specs) known = known || s.name == k;
     if (!known)
-      throw InputError(fmt::format(
-          "{}: '{}' is not a parameter of eos '{}'{}", context, k, d.eos,
-          d.strength.empty() ? std::string(" (no strength model: set strength = \"...\")")
-                             : fmt::format(" or strength '{}'", d.strength)));
+      throw InputError(fmt::format("{}: '{}' is not a parameter of eos '{}'{}", context, k, d.eos,
+                                   d.strength.empty()
+                                       ? std::string(" (no strength model: set strength = \"...\")")
+                                       : fmt::format(" or strength '{}'", d.strength)));
     d.params.set(k, v);
   }
   if (d.source.empty()) d.source = "deck";

@@ -13,12 +13,12 @@
 namespace csph {
 
 struct MaterialDef {
-  std::string name;         // deck name, e.g. "lead"
-  std::string library;      // library set it started from ("" if none)
-  std::string eos;          // EOS registry name
-  std::string strength;     // strength registry name ("" = fluid, no strength)
-  ParamSet params;          // resolved (defaults filled, ranges checked)
-  std::string source;       // where the numbers come from
+  std::string name;      // deck name, e.g. "lead"
+  std::string library;   // library set it started from ("" if none)
+  std::string eos;       // EOS registry name
+  std::string strength;  // strength registry name ("" = fluid, no strength)
+  ParamSet params;       // resolved (defaults filled, ranges checked)
+  std::string source;    // where the numbers come from
 };
 
 class Material {
@@ -67,7 +67,8 @@ void apply_tensile_failure_range(double p_cav, ParticleStore& ps, std::size_t b,
 // throws InputError naming `context` (e.g. "deck.toml:12 [materials.lead]") on bad input.
 // `strength` is a strength registry name or "" (fluid).
 MaterialDef resolve_material(const std::string& name, const std::string& library,
-                             const std::string& eos, const std::vector<std::pair<std::string, double>>& overrides,
+                             const std::string& eos,
+                             const std::vector<std::pair<std::string, double>>& overrides,
                              const std::string& context, const std::string& strength = "");
 
 // All parameter specs a material with these models accepts (for "did you mean" and docs).

@@ -30,8 +30,8 @@ struct FieldSpec {
   FieldType type;
   Role role;
   Presence presence;
-  bool halo;    // copied to ghost particles before the pair loop
-  bool output;  // written to snapshots
+  bool halo;         // copied to ghost particles before the pair loop
+  bool output;       // written to snapshots
   bool is_position;  // transforms as a point (translation + reflection) rather than a vector
   std::string_view description;
 };
@@ -96,7 +96,8 @@ consteval int field_index(std::string_view name) {
 // Runtime lookup by name (deck, analysis); -1 if unknown.
 int find_field(std::string_view name);
 
-// Typed handles so that code reads store[F::density][i] with the element type checked at compile time.
+// Typed handles so that code reads store[F::density][i] with the element type checked at compile
+// time.
 template <class T>
 struct FieldRef {
   int index;
@@ -104,11 +105,26 @@ struct FieldRef {
 
 template <class T>
 consteval FieldType field_type_of();
-template <> consteval FieldType field_type_of<double>() { return FieldType::f64; }
-template <> consteval FieldType field_type_of<Vec3>() { return FieldType::vec3; }
-template <> consteval FieldType field_type_of<SymTensor3>() { return FieldType::sym6; }
-template <> consteval FieldType field_type_of<std::int64_t>() { return FieldType::i64; }
-template <> consteval FieldType field_type_of<std::int32_t>() { return FieldType::i32; }
+template <>
+consteval FieldType field_type_of<double>() {
+  return FieldType::f64;
+}
+template <>
+consteval FieldType field_type_of<Vec3>() {
+  return FieldType::vec3;
+}
+template <>
+consteval FieldType field_type_of<SymTensor3>() {
+  return FieldType::sym6;
+}
+template <>
+consteval FieldType field_type_of<std::int64_t>() {
+  return FieldType::i64;
+}
+template <>
+consteval FieldType field_type_of<std::int32_t>() {
+  return FieldType::i32;
+}
 
 template <class T>
 consteval FieldRef<T> field(std::string_view name) {
@@ -157,7 +173,7 @@ inline constexpr auto energy_half = field<double>("energy_half");
 inline constexpr auto stress_half = field<SymTensor3>("stress_half");
 }  // namespace F
 
-int components(FieldType t);       // doubles or integers per particle: 1, 3 or 6
+int components(FieldType t);  // doubles or integers per particle: 1, 3 or 6
 std::size_t element_bytes(FieldType t);
 
 }  // namespace csph

@@ -40,7 +40,8 @@ void build_boundary_ghosts(std::span<const BoundarySpec> bounds, std::span<const
   };
   std::vector<Img> all;
   all.reserve(owned_x.size());
-  for (std::size_t i = 0; i < owned_x.size(); ++i) all.push_back({static_cast<std::int32_t>(i), 0, owned_x[i]});
+  for (std::size_t i = 0; i < owned_x.size(); ++i)
+    all.push_back({static_cast<std::int32_t>(i), 0, owned_x[i]});
 
   for (const auto& b : bounds) {
     std::vector<GhostTransform> ts;

@@ -149,7 +149,8 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
     for (int c = 0; c < kStride; ++c) s[c] += own[c];
     double inv[6] = {1, 1, 1, 0, 0, 0};
     if (!invert_sym(s, inv)) inv[0] = inv[1] = inv[2] = 1, inv[3] = inv[4] = inv[5] = 0;
-    const double Mi[3][3] = {{inv[0], inv[3], inv[5]}, {inv[3], inv[1], inv[4]}, {inv[5], inv[4], inv[2]}};
+    const double Mi[3][3] = {
+        {inv[0], inv[3], inv[5]}, {inv[3], inv[1], inv[4]}, {inv[5], inv[4], inv[2]}};
     Vec3 g{};
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 3; ++c) g[a] += Mi[a][c] * s[6 + c];
@@ -159,7 +160,11 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
         for (int c = 0; c < 3; ++c) L[a][b2] += s[9 + 3 * a + c] * Mi[c][b2];
     gp[i] = g;
     kc[i] = {inv[0], inv[1], inv[2], inv[3], inv[4], inv[5]};
-    sr[i] = {L[0][0], L[1][1], L[2][2], 0.5 * (L[0][1] + L[1][0]), 0.5 * (L[1][2] + L[2][1]),
+    sr[i] = {L[0][0],
+             L[1][1],
+             L[2][2],
+             0.5 * (L[0][1] + L[1][0]),
+             0.5 * (L[1][2] + L[2][1]),
              0.5 * (L[2][0] + L[0][2])};
     sp[i] = {0.5 * (L[2][1] - L[1][2]), 0.5 * (L[0][2] - L[2][0]), 0.5 * (L[1][0] - L[0][1])};
   }
@@ -169,7 +174,8 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
 
 void compute_gradients(ParticleStore& ps, const NeighborList& nl, kernels::KernelKind kernel,
                        PairWorkspace& ws) {
-  if (kernel == kernels::KernelKind::cubic_spline) return gradients<kernels::CubicSpline>(ps, nl, ws);
+  if (kernel == kernels::KernelKind::cubic_spline)
+    return gradients<kernels::CubicSpline>(ps, nl, ws);
   gradients<kernels::WendlandC2>(ps, nl, ws);
 }
 

@@ -23,12 +23,11 @@ inline double minmod(double a, double b) {
 // sides antisymmetrically, so momentum and energy are conserved pair by pair.
 template <bool Correct>
 inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, double f, double vsig,
-                       std::size_t j, std::size_t n, const Vec3& vi,
-                       const Vec3& vj, double rhoi, double rhoj, double mi, double mj,
-                       const SymTensor3& Si, const SymTensor3& Sj, const SymTensor3& Di,
-                       const SymTensor3& Dj, const Vec3& wi, const Vec3& wj, double Gi,
-                       double Gj, const SymTensor3& Ki, const SymTensor3& Kj, bool mean_continuity,
-                       double* bi, double* bj) {
+                       std::size_t j, std::size_t n, const Vec3& vi, const Vec3& vj, double rhoi,
+                       double rhoj, double mi, double mj, const SymTensor3& Si,
+                       const SymTensor3& Sj, const SymTensor3& Di, const SymTensor3& Dj,
+                       const Vec3& wi, const Vec3& wj, double Gi, double Gj, const SymTensor3& Ki,
+                       const SymTensor3& Kj, bool mean_continuity, double* bi, double* bj) {
   using contact::tangential;
   // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). A
   // ghost carries the transformed spin (det(R) R w), so the pair (i, j') across a periodic face
@@ -180,9 +179,9 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         if constexpr (Solid) {
           if (solid) {
             double* bj = j >= n ? nullptr : j < end ? (rows.load(j, tj), tj) : &b[6 * (j - end)];
-            solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi,
-                                m[j], S[i], S[j], sr[i], sr[j], sp[i], sp[j],
-                                gmat[mat[i]], gmat[mat[j]], kc[i], kc[j], opt.mean_continuity, bi, bj);
+            solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi, m[j],
+                                S[i], S[j], sr[i], sr[j], sp[i], sp[j], gmat[mat[i]], gmat[mat[j]],
+                                kc[i], kc[j], opt.mean_continuity, bi, bj);
             if (bj == tj) rows.store(j, tj);
             continue;
           }

@@ -11,21 +11,21 @@ namespace csph {
 struct ShapeSpec {
   enum class Kind { box, sphere, spherical_shell, cylinder };
   Kind kind = Kind::box;
-  Vec3 lo{}, hi{};        // box
-  Vec3 center{};          // sphere, spherical_shell, cylinder (centre of the axis segment)
-  double radius = 0;      // sphere, cylinder
+  Vec3 lo{}, hi{};              // box
+  Vec3 center{};                // sphere, spherical_shell, cylinder (centre of the axis segment)
+  double radius = 0;            // sphere, cylinder
   double inner = 0, outer = 0;  // spherical_shell
-  Vec3 axis{0, 0, 1};     // cylinder axis (unit)
-  double length = 0;      // cylinder length
+  Vec3 axis{0, 0, 1};           // cylinder axis (unit)
+  double length = 0;            // cylinder length
 };
 
 struct BodySpec {
   std::string material;  // name of a [materials.NAME] table
   ShapeSpec shape;
-  double spacing = 0;    // lattice spacing, mm
+  double spacing = 0;             // lattice spacing, mm
   std::string lattice = "cubic";  // "cubic" or "fcc"
-  Vec3 velocity{};       // uniform initial velocity, km/s
-  double radial_velocity = 0;  // added v = radial_velocity * (x - center)/|x - center| (Noh)
+  Vec3 velocity{};                // uniform initial velocity, km/s
+  double radial_velocity = 0;     // added v = radial_velocity * (x - center)/|x - center| (Noh)
   Vec3 radial_center{};
   std::optional<double> density;          // default: the material's rho0
   std::optional<double> pressure;         // initial pressure (sets e through the EOS)

@@ -11,19 +11,24 @@ namespace csph {
 double shape_volume(const ShapeSpec& s) {
   const double pi = std::numbers::pi;
   switch (s.kind) {
-    case ShapeSpec::Kind::box: return (s.hi.x - s.lo.x) * (s.hi.y - s.lo.y) * (s.hi.z - s.lo.z);
-    case ShapeSpec::Kind::sphere: return 4.0 / 3.0 * pi * s.radius * s.radius * s.radius;
+    case ShapeSpec::Kind::box:
+      return (s.hi.x - s.lo.x) * (s.hi.y - s.lo.y) * (s.hi.z - s.lo.z);
+    case ShapeSpec::Kind::sphere:
+      return 4.0 / 3.0 * pi * s.radius * s.radius * s.radius;
     case ShapeSpec::Kind::spherical_shell:
       return 4.0 / 3.0 * pi * (s.outer * s.outer * s.outer - s.inner * s.inner * s.inner);
-    case ShapeSpec::Kind::cylinder: return pi * s.radius * s.radius * s.length;
+    case ShapeSpec::Kind::cylinder:
+      return pi * s.radius * s.radius * s.length;
   }
   return 0;
 }
 
 std::pair<double, double> shape_extent(const ShapeSpec& s, int axis) {
   switch (s.kind) {
-    case ShapeSpec::Kind::box: return {s.lo[axis], s.hi[axis]};
-    case ShapeSpec::Kind::sphere: return {s.center[axis] - s.radius, s.center[axis] + s.radius};
+    case ShapeSpec::Kind::box:
+      return {s.lo[axis], s.hi[axis]};
+    case ShapeSpec::Kind::sphere:
+      return {s.center[axis] - s.radius, s.center[axis] + s.radius};
     case ShapeSpec::Kind::spherical_shell:
       return {s.center[axis] - s.outer, s.center[axis] + s.outer};
     case ShapeSpec::Kind::cylinder: {

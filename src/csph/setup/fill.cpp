@@ -14,7 +14,8 @@ bool inside(const ShapeSpec& s, const Vec3& x) {
     case ShapeSpec::Kind::box:
       return x.x >= s.lo.x && x.x < s.hi.x && x.y >= s.lo.y && x.y < s.hi.y && x.z >= s.lo.z &&
              x.z < s.hi.z;
-    case ShapeSpec::Kind::sphere: return norm2(x - s.center) < s.radius * s.radius;
+    case ShapeSpec::Kind::sphere:
+      return norm2(x - s.center) < s.radius * s.radius;
     case ShapeSpec::Kind::spherical_shell: {
       const double r2 = norm2(x - s.center);
       return r2 >= s.inner * s.inner && r2 < s.outer * s.outer;
@@ -31,7 +32,9 @@ bool inside(const ShapeSpec& s, const Vec3& x) {
 namespace {
 void bounds(const ShapeSpec& s, Vec3& lo, Vec3& hi) {
   switch (s.kind) {
-    case ShapeSpec::Kind::box: lo = s.lo, hi = s.hi; return;
+    case ShapeSpec::Kind::box:
+      lo = s.lo, hi = s.hi;
+      return;
     case ShapeSpec::Kind::sphere: {
       const Vec3 r{s.radius, s.radius, s.radius};
       lo = s.center - r, hi = s.center + r;
@@ -79,7 +82,8 @@ std::vector<Vec3> lattice_points(const BodySpec& b) {
         for (const Vec3& o : basis) {
           const Vec3 q{anchor.x + (i0 + i + 0.25 + o.x) * a, anchor.y + (j0 + j + 0.25 + o.y) * a,
                        anchor.z + (k0 + k + 0.25 + o.z) * a};
-          const Vec3 qq = b.lattice == "fcc" ? q : Vec3{q.x + 0.25 * a, q.y + 0.25 * a, q.z + 0.25 * a};
+          const Vec3 qq =
+              b.lattice == "fcc" ? q : Vec3{q.x + 0.25 * a, q.y + 0.25 * a, q.z + 0.25 * a};
           if (inside(b.shape, qq)) pts.push_back(qq);
         }
   return pts;
@@ -140,7 +144,8 @@ void deposit_energy(const EnergySourceSpec& src, ParticleStore& ps) {
   auto u = ps[F::specific_energy];
   const double hk = src.radius / kernels::kSupport;
   double wsum = 0;
-  for (std::size_t i = 0; i < ps.n_owned(); ++i) wsum += kernels::WendlandC2::w(norm(x[i] - src.position), hk);
+  for (std::size_t i = 0; i < ps.n_owned(); ++i)
+    wsum += kernels::WendlandC2::w(norm(x[i] - src.position), hk);
   if (!(wsum > 0))
     throw InputError(fmt::format("energy source at [{}, {}, {}] radius {}: no particle inside",
                                  src.position.x, src.position.y, src.position.z, src.radius));

@@ -15,9 +15,9 @@ namespace csph {
 
 Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
   pair_opt_.kernel = cfg_.run.kernel == "cubic_spline" ? kernels::KernelKind::cubic_spline
-                                                        : kernels::KernelKind::wendland_c2;
+                                                       : kernels::KernelKind::wendland_c2;
   pair_opt_.solver = cfg_.run.riemann == "acoustic" ? contact::SolverKind::acoustic
-                                                     : contact::SolverKind::dukowicz;
+                                                    : contact::SolverKind::dukowicz;
   pair_opt_.reconstruct = cfg_.run.reconstruction == "muscl";
   pair_opt_.correct = cfg_.run.kernel_correction;
   pair_opt_.mean_continuity = cfg_.run.continuity == "mean";
@@ -273,7 +273,8 @@ void Simulation::check_state() const {
 #pragma omp parallel for reduction(min : bad) schedule(static)
   for (std::size_t i = 0; i < ps_.n_owned(); ++i) {
     const bool ok = rho[i] > 0 && std::isfinite(rho[i]) && std::isfinite(e[i]) &&
-                    std::isfinite(p[i]) && std::isfinite(norm2(v[i])) && std::isfinite(norm2(x[i])) &&
+                    std::isfinite(p[i]) && std::isfinite(norm2(v[i])) &&
+                    std::isfinite(norm2(x[i])) &&
                     !(e_nonneg[static_cast<std::size_t>(mat[i])] &&
                       e[i] < -1e-12 * (0.5 * norm2(v[i]) + c[i] * c[i]));
     if (!ok) bad = std::min(bad, i);

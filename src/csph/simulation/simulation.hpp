@@ -59,13 +59,13 @@ class Simulation {
  private:
   void build_materials();
   void init_probes();
-  void rebuild();               // wrap, sort, ghosts, neighbour list
-  void build_list();            // material ranges, ghosts, neighbour list (no wrap, no sort)
-  bool restore_list();          // restart: the last rebuild's list from the stored build state
+  void rebuild();       // wrap, sort, ghosts, neighbour list
+  void build_list();    // material ranges, ghosts, neighbour list (no wrap, no sort)
+  bool restore_list();  // restart: the last rebuild's list from the stored build state
   bool needs_rebuild() const;
-  void update_materials();      // EOS (and later strength) per material range
-  void evaluate_rates();        // materials + halo + pair loop at the current state
-  void check_state() const;     // throws RuntimeFailure with the particle's state
+  void update_materials();   // EOS (and later strength) per material range
+  void evaluate_rates();     // materials + halo + pair loop at the current state
+  void check_state() const;  // throws RuntimeFailure with the particle's state
   double next_output_time() const;
   // explosive.cpp: ignition and growth (once per step), detonators, removal of expanded gas.
   void advance_reactions(double t_old, double dt);
@@ -93,7 +93,7 @@ class Simulation {
   DtVote vote_;
   std::int64_t step_ = 0, rebuilds_ = 0, pairs_total_ = 0;
   bool force_rebuild_ = true;
-  bool has_strength_ = false;  // some material has a strength model (gradients, S, c_L)
+  bool has_strength_ = false;        // some material has a strength model (gradients, S, c_L)
   std::size_t snapshot_index_ = 0;   // snapshots written so far
   std::size_t next_time_index_ = 0;  // into cfg_.output.snapshot_times
   double next_every_ = 0;            // next snapshot_every time

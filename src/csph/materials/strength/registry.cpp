@@ -84,8 +84,7 @@ const std::vector<StrengthEntry>& strength_registry() {
       {"johnson_holmquist",
        "boron carbide: sigma_d(P, D) of Eqs. 1-4 with rate term, JH-2 or kinetic damage, bulking",
        "shell-paper Sec. III A, Eqs. 1-4, Table I; docs/strength.md J1-J10; E64-E66",
-       strength::johnson_holmquist_param_specs(),
-       &strength::make_johnson_holmquist,
+       strength::johnson_holmquist_param_specs(), &strength::make_johnson_holmquist,
        &strength::check_johnson_holmquist},
   };
   return table;
