@@ -109,6 +109,7 @@ TEST(Ghosts, MirrorImagesReflectPositionAndVelocity) {
   ps[F::position][0] = {0.01, 0.5, 0.5};
   ps[F::position][1] = {0.5, 0.5, 0.5};
   ps[F::velocity][0] = {-1.0, 2.0, 3.0};
+  ps[F::spin][0] = {4.0, 5.0, 6.0};
   std::vector<BoundarySpec> b(1);
   b[0].kind = BoundarySpec::Kind::symmetry;
   b[0].normal = {1, 0, 0};
@@ -121,4 +122,30 @@ TEST(Ghosts, MirrorImagesReflectPositionAndVelocity) {
   EXPECT_DOUBLE_EQ(ps[F::position][2].x, -0.01);
   EXPECT_DOUBLE_EQ(ps[F::velocity][2].x, 1.0);
   EXPECT_DOUBLE_EQ(ps[F::velocity][2].y, 2.0);
+  // The spin is an axial vector (Mapping::axial): w' = det(R) R w, so the mirror x -> -x keeps
+  // w_x and flips w_y, w_z (a rotation about x looks the same in the mirror, one about y does not).
+  EXPECT_DOUBLE_EQ(ps[F::spin][2].x, 4.0);
+  EXPECT_DOUBLE_EQ(ps[F::spin][2].y, -5.0);
+  EXPECT_DOUBLE_EQ(ps[F::spin][2].z, -6.0);
+}
+
+TEST(Ghosts, PeriodicImagesCopyTheSpin) {
+  ParticleStore ps;
+  ps.resize_owned(1);
+  ps[F::position][0] = {0.01, 0.5, 0.5};
+  ps[F::spin][0] = {4.0, 5.0, 6.0};
+  std::vector<BoundarySpec> b(1);
+  b[0].kind = BoundarySpec::Kind::periodic;
+  b[0].axis = 0;
+  b[0].lo = 0.0;
+  b[0].hi = 1.0;
+  HaloPlan plan;
+  std::vector<Vec3> x(ps[F::position].begin(), ps[F::position].end());
+  build_boundary_ghosts(b, x, 0.1, plan);
+  ASSERT_EQ(plan.size(), 1u);
+  plan.apply(ps);
+  EXPECT_DOUBLE_EQ(ps[F::position][1].x, 1.01);
+  EXPECT_DOUBLE_EQ(ps[F::spin][1].x, 4.0);
+  EXPECT_DOUBLE_EQ(ps[F::spin][1].y, 5.0);
+  EXPECT_DOUBLE_EQ(ps[F::spin][1].z, 6.0);
 }

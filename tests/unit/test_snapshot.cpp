@@ -445,7 +445,7 @@ TEST(Xdmf, ElementsPathsAndWellFormed) {
   ASSERT_EQ(coll.kids.size(), 2u);
   int n_out = 0;
   for (int k = 0; k < kFieldCount; ++k)
-    n_out += ps.enabled(k) && kFieldTable[k].output && !kFieldTable[k].is_position;
+    n_out += ps.enabled(k) && kFieldTable[k].output && !kFieldTable[k].is_position();
   for (const auto& g : coll.kids) {
     EXPECT_EQ(g.attrs.at("GridType"), "Uniform");
     EXPECT_EQ(g.count("Attribute"), n_out);

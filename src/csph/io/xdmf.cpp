@@ -99,7 +99,7 @@ void XdmfSeries::add(const std::string& h5_relative_path, double time, std::size
   for (int k = 0; k < kFieldCount; ++k) {
     const FieldSpec& s = kFieldTable[k];
     if (!ps.enabled(k) || !io_detail::writes_field(k, io_detail::FileKind::snapshot)) continue;
-    if (s.is_position) continue;  // it is the geometry
+    if (s.is_position()) continue;  // it is the geometry
     x += in + "  <Attribute Name=\"" + xml_escape(s.name) + "\" AttributeType=\"" +
          attribute_type(s.type) + "\" Center=\"Node\">";
     x += in + "    " + data_item(s.type, n, h5_relative_path, s.name);

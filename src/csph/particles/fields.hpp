@@ -24,62 +24,70 @@ enum class Role : std::uint8_t { evolved, rate, derived, scratch, list };
 // Which particles carry the field: all of them, or only those whose material asks for it.
 enum class Presence : std::uint8_t { always, on_demand };
 
+// How a vec3 field maps onto a ghost under its rigid transform x' = R x + t (GhostTransform):
+// plain v' = R v (velocities, gradients), point x' = R x + t (position), axial w' = det(R) R w
+// (the spin, axial vector of skew grad v: a mirror flips it). Tensors map as R S R^T, scalars
+// are copied.
+enum class Mapping : std::uint8_t { plain, point, axial };
+
 struct FieldSpec {
   std::string_view name;
   std::string_view unit;
   FieldType type;
   Role role;
   Presence presence;
-  bool halo;         // copied to ghost particles before the pair loop
-  bool output;       // written to snapshots
-  bool is_position;  // transforms as a point (translation + reflection) rather than a vector
+  bool halo;    // copied to ghost particles before the pair loop
+  bool output;  // written to snapshots
+  Mapping map;  // how a ghost gets it from its source (vec3 fields)
   std::string_view description;
+  constexpr bool is_position() const { return map == Mapping::point; }
 };
 
 namespace field_table_detail {
 using enum FieldType;
 using enum Role;
 using enum Presence;
+using enum Mapping;
 // clang-format off
 inline constexpr FieldSpec table[] = {
-  // name                 unit      type  role     presence   halo   output pos    description
-  {"id",                  "1",      i64,  evolved, always,    true,  true,  false, "global particle id, unique for the run"},
-  {"material",            "1",      i32,  evolved, always,    true,  true,  false, "material index into /materials"},
-  {"position",            "mm",     vec3, evolved, always,    true,  true,  true,  "particle position"},
-  {"velocity",            "km/s",   vec3, evolved, always,    true,  true,  false, "velocity"},
-  {"mass",                "mg",     f64,  evolved, always,    true,  true,  false, "particle mass"},
-  {"density",             "g/cm^3", f64,  evolved, always,    true,  true,  false, "mass density"},
-  {"specific_energy",     "MJ/kg",  f64,  evolved, always,    true,  true,  false, "specific internal energy"},
-  {"pressure",            "GPa",    f64,  derived, always,    true,  true,  false, "pressure (positive in compression)"},
-  {"sound_speed",         "km/s",   f64,  derived, always,    true,  true,  false, "Eulerian sound speed used by the contact solver"},
-  {"hugoniot_slope",      "1",      f64,  derived, always,    true,  false, false, "slope s of Us = c + s up used by the Dukowicz solver"},
-  {"pressure_floor",      "GPa",    f64,  derived, always,    true,  false, false, "lowest contact pressure the particle sustains (0: no tension; -T: tensile limit)"},
-  {"smoothing_length",    "mm",     f64,  derived, always,    true,  true,  false, "smoothing length h (kernel support 2h)"},
-  {"temperature",         "K",      f64,  derived, on_demand, false, true,  false, "temperature, where the EOS defines one"},
-  {"deviatoric_stress",   "GPa",    sym6, evolved, on_demand, true,  true,  false, "deviatoric stress S (xx yy zz xy yz zx), sigma = -p I + S"},
-  {"equivalent_stress",   "GPa",    f64,  derived, on_demand, false, true,  false, "von Mises equivalent stress sqrt(3/2 S:S)"},
-  {"plastic_strain",      "1",      f64,  evolved, on_demand, false, true,  false, "equivalent plastic strain"},
-  {"damage",              "1",      f64,  evolved, on_demand, true,  true,  false, "damage D in [0, 1]"},
-  {"bulking_pressure",    "GPa",    f64,  evolved, on_demand, false, true,  false, "JH-2 bulking pressure dP >= 0 (B4C, E61)"},
-  {"tensile_failed",      "1",      i32,  evolved, on_demand, false, true,  false, "1 once failed in tension (cavitation, spall): no tension after (E63)"},
-  {"reaction_progress",   "1",      f64,  evolved, on_demand, true,  true,  false, "explosive product mass fraction lambda in [0, 1]"},
-  {"he_solid_volume",     "cm^3/g", f64,  evolved, on_demand, false, false, false, "explosive: solid specific volume v_s of the last P-T equilibrium (warm start, eta of Eq. 5)"},
-  {"he_gas_volume",       "cm^3/g", f64,  evolved, on_demand, false, false, false, "explosive: product specific volume v_g of the last P-T equilibrium (warm start)"},
-  {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, false, "dv/dt from the pair loop"},
-  {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, false, "drho/dt from the pair loop"},
-  {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, false, "de/dt from the pair loop"},
-  {"deviatoric_stress_rate", "GPa/us", sym6, rate,  on_demand, false, false, false, "Jaumann rate dS/dt of the deviatoric stress (strength models)"},
-  {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, false, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
-  {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, false, "corrected SPH gradient of p (reconstruction)"},
-  {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, false, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
-  {"spin",                "1/us",   vec3, scratch, always,    true,  false, false, "axial vector of skew(grad v) (Jaumann rate); a ghost gets det(R) R w"},
-  {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, false, "largest pair signal speed, for the time-step vote"},
-  {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, false, "v at the half step (integrator)"},
-  {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, false, "rho at the half step (integrator)"},
-  {"position_build",      "mm",     vec3, list,    always,    false, false, false, "position at the last neighbour-list build"},
-  {"smoothing_length_build", "mm",  f64,  list,    always,    false, false, false, "h at the last neighbour-list build"},
-  {"energy_half",         "MJ/kg",  f64,  scratch, always,    false, false, false, "e at the half step (integrator)"},
-  {"stress_half",         "GPa",    sym6, scratch, on_demand, false, false, false, "S at the half step (integrator, strength models)"},
+  // name                 unit      type  role     presence   halo   output map    description
+  {"id",                  "1",      i64,  evolved, always,    true,  true,  plain, "global particle id, unique for the run"},
+  {"material",            "1",      i32,  evolved, always,    true,  true,  plain, "material index into /materials"},
+  {"position",            "mm",     vec3, evolved, always,    true,  true,  point, "particle position"},
+  {"velocity",            "km/s",   vec3, evolved, always,    true,  true,  plain, "velocity"},
+  {"mass",                "mg",     f64,  evolved, always,    true,  true,  plain, "particle mass"},
+  {"density",             "g/cm^3", f64,  evolved, always,    true,  true,  plain, "mass density"},
+  {"specific_energy",     "MJ/kg",  f64,  evolved, always,    true,  true,  plain, "specific internal energy"},
+  {"pressure",            "GPa",    f64,  derived, always,    true,  true,  plain, "pressure (positive in compression)"},
+  {"sound_speed",         "km/s",   f64,  derived, always,    true,  true,  plain, "Eulerian sound speed used by the contact solver"},
+  {"hugoniot_slope",      "1",      f64,  derived, always,    true,  false, plain, "slope s of Us = c + s up used by the Dukowicz solver"},
+  {"pressure_floor",      "GPa",    f64,  derived, always,    true,  false, plain, "lowest contact pressure the particle sustains (0: no tension; -T: tensile limit)"},
+  {"smoothing_length",    "mm",     f64,  derived, always,    true,  true,  plain, "smoothing length h (kernel support 2h)"},
+  {"temperature",         "K",      f64,  derived, on_demand, false, true,  plain, "temperature, where the EOS defines one"},
+  {"deviatoric_stress",   "GPa",    sym6, evolved, on_demand, true,  true,  plain, "deviatoric stress S (xx yy zz xy yz zx), sigma = -p I + S"},
+  {"equivalent_stress",   "GPa",    f64,  derived, on_demand, false, true,  plain, "von Mises equivalent stress sqrt(3/2 S:S)"},
+  {"plastic_strain",      "1",      f64,  evolved, on_demand, false, true,  plain, "equivalent plastic strain"},
+  {"damage",              "1",      f64,  evolved, on_demand, true,  true,  plain, "damage D in [0, 1]"},
+  {"bulking_pressure",    "GPa",    f64,  evolved, on_demand, false, true,  plain, "JH-2 bulking pressure dP >= 0 (B4C, E61)"},
+  {"tensile_failed",      "1",      i32,  evolved, on_demand, false, true,  plain, "1 once failed in tension (cavitation, spall): no tension after (E63)"},
+  {"reaction_progress",   "1",      f64,  evolved, on_demand, true,  true,  plain, "explosive product mass fraction lambda in [0, 1]"},
+  {"he_solid_volume",     "cm^3/g", f64,  evolved, on_demand, false, false, plain, "explosive: solid specific volume v_s of the last P-T equilibrium (warm start, eta of Eq. 5)"},
+  {"he_gas_volume",       "cm^3/g", f64,  evolved, on_demand, false, false, plain, "explosive: product specific volume v_g of the last P-T equilibrium (warm start)"},
+  {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, plain, "dv/dt from the pair loop"},
+  {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, plain, "drho/dt from the pair loop"},
+  {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, plain, "de/dt from the pair loop"},
+  {"deviatoric_stress_rate", "GPa/us", sym6, rate,  on_demand, false, false, plain, "Jaumann rate dS/dt of the deviatoric stress (strength models)"},
+  {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, plain, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
+  {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, plain, "corrected SPH gradient of p (reconstruction)"},
+  {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, plain, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
+  {"spin",                "1/us",   vec3, scratch, always,    true,  false, axial, "axial vector of skew(grad v) (Jaumann rate)"},
+  {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, plain, "largest pair signal speed, for the time-step vote"},
+  {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, plain, "v at the half step (integrator)"},
+  {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, plain, "rho at the half step (integrator)"},
+  {"position_build",      "mm",     vec3, list,    always,    false, false, plain, "position at the last neighbour-list build"},
+  {"smoothing_length_build", "mm",  f64,  list,    always,    false, false, plain, "h at the last neighbour-list build"},
+  {"energy_half",         "MJ/kg",  f64,  scratch, always,    false, false, plain, "e at the half step (integrator)"},
+  {"stress_half",         "GPa",    sym6, scratch, on_demand, false, false, plain, "S at the half step (integrator, strength models)"},
 };
 // clang-format on
 }  // namespace field_table_detail

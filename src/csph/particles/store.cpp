@@ -189,8 +189,7 @@ void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
 #pragma omp parallel
   for (const int k : fields) {
     if (!enabled_[k]) continue;
-    const bool is_pos = kFieldTable[k].is_position;
-    const bool is_axial = k == F::spin.index;
+    const Mapping map = kFieldTable[k].map;
     std::visit(
         [&](auto& v) {
           using T = typename std::remove_reference_t<decltype(v)>::value_type;
@@ -199,9 +198,9 @@ void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
             const T& s = v[source[g]];
             const GhostTransform& tr = transform[transform_index[g]];
             if constexpr (std::is_same_v<T, Vec3>) {
-              v[n_owned_ + g] = is_pos     ? tr.apply_point(s)
-                                : is_axial ? tr.apply_axial(s)
-                                           : tr.apply_vector(s);
+              v[n_owned_ + g] = map == Mapping::point   ? tr.apply_point(s)
+                                : map == Mapping::axial ? tr.apply_axial(s)
+                                                        : tr.apply_vector(s);
             } else if constexpr (std::is_same_v<T, SymTensor3>) {
               v[n_owned_ + g] = tr.apply_tensor(s);
             } else {
