@@ -78,41 +78,6 @@ TEST(Hydro, MeanContinuityKeepsTotalVolumeRateAndForces) {
   }
 }
 
-// On an anisotropic lattice with a linear velocity field the corrected mean continuity is exact,
-// as the corrected Riemann continuity is (test_pair_loop.cpp).
-TEST(Hydro, CorrectedMeanContinuityIsExactOnAnisotropicLattice) {
-  ParticleStore ps;
-  const int nx = 24, n = 8;
-  const double dx = 0.04, dy = 0.1, alpha = 0.01;
-  ps.resize_owned(static_cast<std::size_t>(nx * n * n));
-  std::size_t i = 0;
-  for (int a = 0; a < nx; ++a)
-    for (int b = 0; b < n; ++b)
-      for (int c = 0; c < n; ++c, ++i) {
-        const Vec3 x{a * dx, b * dy, c * dy};
-        ps[F::position][i] = x;
-        ps[F::velocity][i] = Vec3{alpha * x.x, 0.5 * alpha * x.y, 0.0};
-        ps[F::mass][i] = dx * dy * dy;
-        ps[F::density][i] = 1.0;
-        ps[F::pressure][i] = 2.0;
-        ps[F::sound_speed][i] = 1.0;
-        ps[F::hugoniot_slope][i] = 1.2;
-        ps[F::pressure_floor][i] = 0.0;
-        ps[F::smoothing_length][i] = 1.2 * std::cbrt(dx * dy * dy);
-      }
-  std::vector<double> r(ps.size(), ps[F::smoothing_length][0]);
-  NeighborList nl;
-  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
-  PairWorkspace ws;
-  compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
-  PairOptions opt;
-  opt.correct = true;
-  opt.mean_continuity = true;
-  compute_pair_rates(ps, nl, opt, ws);
-  const std::size_t mid = static_cast<std::size_t>((12 * n + 4) * n + 4);
-  EXPECT_NEAR(ps[F::density_rate][mid], -1.5 * alpha, 1e-9);
-}
-
 // E45-E46: a few KDK-PEC steps of the pair loop on random particles (no boundaries) keep the
 // total kinetic + internal energy to round-off although the rates change from step to step.
 TEST(Hydro, CompatibleEnergyUpdateConservesTotalEnergy) {

@@ -175,4 +175,8 @@ TEST(PairLoop, CorrectedContinuityIsExactOnAnisotropicLattice) {
   EXPECT_NEAR(ps[F::strain_rate][mid].xx, alpha, 1e-12);
   EXPECT_NEAR(ps[F::strain_rate][mid].yy, 0.5 * alpha, 1e-12);
   EXPECT_NEAR(norm(ps[F::acceleration][mid]), 0.0, 1e-9);
+  // The pair-mean continuity (E47, run.continuity = "mean") is exact here too.
+  opt.mean_continuity = true;
+  compute_pair_rates(ps, nl, opt, ws);
+  EXPECT_NEAR(ps[F::density_rate][mid], -1.5 * alpha, 1e-9);
 }
