@@ -18,6 +18,7 @@
 
 #include "csph/core/require.hpp"
 #include "csph/io/deck.hpp"
+#include "deck_testing.hpp"
 
 namespace csph {
 namespace {
@@ -45,21 +46,11 @@ shape = { box = { lo = [0, 0, 0], hi = [1, 1, 1] } }
 spacing = 0.1
 )";
 
-std::string with(std::string_view text, std::string_view from, std::string_view to) {
-  std::string s(text);
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
+using decktest::with;
 
 std::string error_of(std::string_view text, const std::vector<std::string>& sets = {}) {
-  try {
-    parse_deck(text, "test.toml", sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  const std::string e = decktest::deck_error(text, sets);
+  return e.empty() ? "(no error)" : e;
 }
 
 #define EXPECT_HAS(msg, part) EXPECT_NE((msg).find(part), std::string::npos) << (msg)

@@ -11,6 +11,7 @@
 #include "csph/core/require.hpp"
 #include "csph/io/deck.hpp"
 #include "csph/simulation/simulation.hpp"
+#include "deck_testing.hpp"
 
 namespace csph {
 namespace {
@@ -34,12 +35,7 @@ spacing = 0.1
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_deck(text, "test.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return decktest::deck_error(text);
 }
 
 }  // namespace

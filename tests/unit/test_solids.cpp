@@ -15,6 +15,7 @@
 #include "csph/physics/gradients.hpp"
 #include "csph/physics/pair_loop.hpp"
 #include "csph/simulation/simulation.hpp"
+#include "deck_testing.hpp"
 
 using namespace csph;
 
@@ -33,21 +34,9 @@ shape = { box = { lo = [0, 0, 0], hi = [1, 1, 1] } }
 spacing = 0.1
 )";
 
-std::string with(std::string_view text, std::string_view from, std::string_view to) {
-  std::string s(text);
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
-
+using csph::decktest::with;
 std::string error_of(std::string_view text) {
-  try {
-    parse_deck(text, "test.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return csph::decktest::deck_error(text);
 }
 
 Material von_mises_material(double G, double Y) {
