@@ -57,20 +57,9 @@ void Simulation::remove_particles() {
   const std::size_t n = ps_.n_owned();
   std::vector<std::uint8_t> keep(n, 1);
   bool any = false;
-  if (ranges_.size() != materials_.size()) {
-    // Restarted run before its first rebuild: the checkpoint kept the order of the last rebuild
-    // (sorted by material, compaction keeps the order), so the material ranges are contiguous.
-    ranges_.assign(materials_.size(), {0, 0});
-    const auto mat = ps_[F::material];
-    for (std::size_t i = 0, j = 0; i < n; i = j) {
-      while (j < n && mat[j] == mat[i]) ++j;
-      ranges_[static_cast<std::size_t>(mat[i])] = {i, j};
-    }
-  }
   for (std::size_t m = 0; m < materials_.size(); ++m) {
     const auto [b, e] = ranges_[m];
-    if (e > b && e <= n && materials_[m]->reactive())
-      materials_[m]->eos().mark_removable(ps_, b, e, keep);
+    if (e > b && materials_[m]->reactive()) materials_[m]->eos().mark_removable(ps_, b, e, keep);
   }
   const auto mass = ps_[F::mass];
   const auto v = ps_[F::velocity_half];

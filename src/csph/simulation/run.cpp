@@ -199,7 +199,8 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
     vote_.limiter = it->second;
   // Same list as the writing run; a checkpoint without build state forces a rebuild.
   force_rebuild_ = !restore_list();
-  last_checkpoint_ = path;  // named by a failure before this run writes its own
+  if (force_rebuild_) find_ranges();  // valid for the steps before that rebuild (removal)
+  last_checkpoint_ = path;            // named by a failure before this run writes its own
 }
 
 double Simulation::next_output_time() const {

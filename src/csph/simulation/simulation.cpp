@@ -205,20 +205,22 @@ void Simulation::rebuild() {
   for (std::size_t i = 0; i < n; ++i) xb[i] = x[i], hb[i] = hh[i];
 }
 
+// The contiguous owned range of each material (particles are sorted by material at a rebuild;
+// compaction and checkpoints keep that order).
+void Simulation::find_ranges() {
+  const std::size_t n = ps_.n_owned();
+  ranges_.assign(materials_.size(), {0, 0});
+  const auto mat = ps_[F::material];
+  for (std::size_t i = 0, j = 0; i < n; i = j) {
+    while (j < n && mat[j] == mat[i]) ++j;
+    ranges_[static_cast<std::size_t>(mat[i])] = {i, j};
+  }
+}
+
 // Material ranges, ghosts and the neighbour list for the owned particles in their present order.
 void Simulation::build_list() {
   const std::size_t n = ps_.n_owned();
-  ranges_.assign(materials_.size(), {0, 0});
-  {
-    const auto mat = ps_[F::material];
-    std::size_t i = 0;
-    while (i < n) {
-      std::size_t j = i;
-      while (j < n && mat[j] == mat[i]) ++j;
-      ranges_[static_cast<std::size_t>(mat[i])] = {i, j};
-      i = j;
-    }
-  }
+  find_ranges();
   // Ghosts for boundaries, then the neighbour list over owned + ghosts.
   const auto h = ps_[F::smoothing_length];
   double hmax = 0;
