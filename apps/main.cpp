@@ -37,20 +37,20 @@ int status_code(RunStatus s) {
 }
 
 void print_materials() {
-  fmt::print("EOS models (materials.NAME.eos):\n");
-  for (const auto& e : eos_registry()) {
-    fmt::print("  {:<16} {}  [{}]\n", e.name, e.description, e.reference);
-    for (const auto& p : e.params)
-      fmt::print("      {:<14} {:<8} {}{}\n", p.name, p.unit, p.description,
-                 p.default_value ? fmt::format(" (default {})", *p.default_value) : " (required)");
-  }
-  fmt::print("\nStrength models (materials.NAME.strength):\n");
-  for (const auto& e : strength_registry()) {
-    fmt::print("  {:<16} {}  [{}]\n", e.name, e.description, e.reference);
-    for (const auto& p : e.params)
-      fmt::print("      {:<14} {:<8} {}{}\n", p.name, p.unit, p.description,
-                 p.default_value ? fmt::format(" (default {})", *p.default_value) : " (required)");
-  }
+  // One listing for every model family: name, description, reference, parameters.
+  auto models = [](const char* title, const auto& registry) {
+    fmt::print("{}:\n", title);
+    for (const auto& e : registry) {
+      fmt::print("  {:<16} {}  [{}]\n", e.name, e.description, e.reference);
+      for (const auto& p : e.params)
+        fmt::print(
+            "      {:<14} {:<8} {}{}\n", p.name, p.unit, p.description,
+            p.default_value ? fmt::format(" (default {})", *p.default_value) : " (required)");
+    }
+  };
+  models("EOS models (materials.NAME.eos)", eos_registry());
+  fmt::print("\n");
+  models("Strength models (materials.NAME.strength)", strength_registry());
   fmt::print("\nLibrary sets (materials.NAME.library):\n");
   for (const auto& s : material_library()) {
     std::string ps;
