@@ -3,9 +3,12 @@
 
 #include <random>
 
+#include "csph/core/require.hpp"
 #include "csph/integrate/integrator.hpp"
+#include "csph/io/deck.hpp"
 #include "csph/physics/gradients.hpp"
 #include "csph/physics/pair_loop.hpp"
+#include "csph/simulation/simulation.hpp"
 
 using namespace csph;
 
@@ -113,4 +116,31 @@ TEST(Hydro, CompatibleEnergyUpdateConservesTotalEnergy) {
   }
   EXPECT_GT(max_heating, 1e-6);  // the state does change
   EXPECT_NEAR(total(), E0, 1e-13 * E0);
+}
+
+// The state check stops a run on e < 0 in an ideal gas (the EOS says e >= 0 is required), but not
+// on e < 0 in a Mie-Grueneisen solid, where it is a state below the reference.
+TEST(Hydro, StateCheckStopsOnNegativeEnergyOnlyWhereTheEosForbidsIt) {
+  auto deck = [](const char* lib) {
+    return parse_deck(std::string("[run]\nt_end = 1.0\n[materials.m]\nlibrary = \"") + lib +
+                          "\"\n[[bodies]]\nmaterial = \"m\"\nshape = { box = { lo = [0, 0, 0], "
+                          "hi = [0.4, 0.4, 0.4] } }\nspacing = 0.1\nspecific_energy = 0.01\n",
+                      "test.toml");
+  };
+  for (const char* lib : {"ideal_gas_1.4", "al_6061"}) {
+    SCOPED_TRACE(lib);
+    Simulation sim(deck(lib));
+    sim.initialize();
+    sim.particles()[F::specific_energy][5] = -0.5;
+    if (std::string(lib) == "ideal_gas_1.4") {
+      try {
+        sim.step();
+        ADD_FAILURE() << "no RuntimeFailure for e < 0 in an ideal gas";
+      } catch (const RuntimeFailure& e) {
+        EXPECT_NE(std::string(e.what()).find("specific energy -"), std::string::npos) << e.what();
+      }
+    } else {
+      EXPECT_NO_THROW(sim.step());
+    }
+  }
 }

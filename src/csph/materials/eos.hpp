@@ -29,6 +29,8 @@ class EosModel {
   // Specific energy for a given density and pressure (initial conditions).
   virtual double energy_from_pressure(double rho, double p) const = 0;
   virtual bool has_temperature() const { return false; }
+  // True where e < 0 is non-physical (ideal gas): the state check then stops a run on it.
+  virtual bool energy_nonnegative() const { return false; }
   // On-demand fields the model reads (field-table indices), e.g. history fields.
   virtual std::vector<int> required_fields() const { return {}; }
   // Update p, c, s (and T) for owned particles [b, e). Default loops eval().

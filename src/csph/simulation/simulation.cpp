@@ -265,12 +265,12 @@ void Simulation::check_state() const {
   const auto e = ps_[F::specific_energy];
   const auto p = ps_[F::pressure];
   const auto mat = ps_[F::material];
-  // An ideal gas has e >= 0 (p = (gamma - 1) rho e); a negative energy beyond round-off (relative
-  // to the specific kinetic energy and c^2: a cold gas in motion rounds to -1e-24) is a failure.
+  // Where the EOS needs e >= 0 (an ideal gas), a negative energy beyond round-off (relative to the
+  // specific kinetic energy and c^2: a cold gas in motion rounds to -1e-24) is a failure.
   const auto c = ps_[F::sound_speed];
   std::vector<char> e_nonneg(materials_.size());
   for (std::size_t k = 0; k < materials_.size(); ++k)
-    e_nonneg[k] = materials_[k]->def().eos == "ideal_gas" ? 1 : 0;
+    e_nonneg[k] = materials_[k]->eos().energy_nonnegative() ? 1 : 0;
   std::size_t bad = ps_.n_owned();
 #pragma omp parallel for reduction(min : bad) schedule(static)
   for (std::size_t i = 0; i < ps_.n_owned(); ++i) {

@@ -9,6 +9,7 @@
 namespace csph::eos {
 
 struct IdealGas {
+  static constexpr bool energy_nonnegative = true;  // p = (gamma - 1) rho e >= 0 needs e >= 0
   double gamma = 1.4;
   double rho0 = 1.0;  // reference density, only for setup defaults
 

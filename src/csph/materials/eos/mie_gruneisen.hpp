@@ -15,11 +15,12 @@
 namespace csph::eos {
 
 struct MieGruneisen {
-  double rho0 = 1.0;             // g/cm^3
-  double c0 = 1.0;               // km/s, bulk sound speed of the Us-up fit
-  double s = 1.0;                // Us-up slope
-  double gamma0 = 1.0;           // Grueneisen coefficient
-  double q = 0.0;                // Gamma rho = Gamma0 rho0^q rho^(1-q)
+  static constexpr bool energy_nonnegative = false;  // e < 0 below the reference state is fine
+  double rho0 = 1.0;                                 // g/cm^3
+  double c0 = 1.0;                                   // km/s, bulk sound speed of the Us-up fit
+  double s = 1.0;                                    // Us-up slope
+  double gamma0 = 1.0;                               // Grueneisen coefficient
+  double q = 0.0;                                    // Gamma rho = Gamma0 rho0^q rho^(1-q)
   double c_floor = 0.1;          // c >= c_floor * c0 in deep tension, where c^2 would vanish
   double tension_limit = 1e300;  // GPa: contact pressures below -tension_limit are cut off
 

@@ -24,6 +24,7 @@ class PointwiseEos final : public EosModel {
   double energy_from_pressure(double rho, double p) const override {
     return law_.energy_from_pressure(rho, p);
   }
+  bool energy_nonnegative() const override { return Law::energy_nonnegative; }
 
  private:
   Law law_;
