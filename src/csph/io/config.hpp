@@ -22,7 +22,7 @@ struct RunSpec {
   std::string riemann = "dukowicz";      // "dukowicz" | "acoustic"
   std::string reconstruction = "muscl";  // "muscl" | "none" (first order)
   bool kernel_correction = true;         // kernel-gradient correction of the pair terms (E37)
-  std::string continuity = "riemann";    // "riemann" (u*, E30) | "mean" (pair-mean velocity, E47)
+  std::string continuity = "riemann";    // "riemann" (u*, E30) | "mean" (E47) | "summation" (E80)
   double h_factor = 1.2;                 // h = h_factor * (m/rho)^(1/3)
   double neighbor_skin = 0.1;            // Verlet skin, fraction of h
   double dt_initial = 0;                 // 0: from the CFL vote

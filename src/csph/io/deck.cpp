@@ -48,7 +48,7 @@ void read_run(const Table& root, SimulationConfig& c) {
   r.riemann = t.choice("riemann", r.riemann, {"dukowicz", "acoustic"});
   r.reconstruction = t.choice("reconstruction", r.reconstruction, {"muscl", "none"});
   r.kernel_correction = t.boolean("kernel_correction", r.kernel_correction);
-  r.continuity = t.choice("continuity", r.continuity, {"riemann", "mean"});
+  r.continuity = t.choice("continuity", r.continuity, {"riemann", "mean", "summation"});
   r.h_factor = t.number("h_factor", r.h_factor, Range{0.8, 3.0});
   r.neighbor_skin = t.number("neighbor_skin", r.neighbor_skin, Range{0.0, 1.0});
   r.dt_initial = t.number("dt_initial", r.dt_initial, kNonNegative);

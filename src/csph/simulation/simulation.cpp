@@ -9,6 +9,7 @@
 #include "csph/io/checkpoint.hpp"
 #include "csph/physics/ghosts.hpp"
 #include "csph/physics/gradients.hpp"
+#include "csph/physics/summation.hpp"
 #include "csph/setup/fill.hpp"
 
 namespace csph {
@@ -21,6 +22,7 @@ Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
   pair_opt_.reconstruct = cfg_.run.reconstruction == "muscl";
   pair_opt_.correct = cfg_.run.kernel_correction;
   pair_opt_.mean_continuity = cfg_.run.continuity == "mean";
+  summation_density_ = cfg_.run.continuity == "summation";  // E80
   int_opt_ = {cfg_.run.cfl, cfg_.run.h_factor, cfg_.run.dt_max, cfg_.run.dt_growth,
               cfg_.run.density_change};
   ph_nb_ = timer_.phase("neighbours");
@@ -97,6 +99,11 @@ void Simulation::step() {
   {
     PhaseTimer::Scope s(timer_, ph_int_);
     correct(ps_, dt_, int_opt_);
+    if (summation_density_) {  // E80: rho^{n+1} is the sum at x^{n+1} (this step's evaluation)
+      auto rho = ps_[F::density];
+      for (std::size_t i = 0; i < ps_.n_owned(); ++i) rho[i] = rho_sum_[i];
+      update_smoothing_length(ps_, int_opt_.h_factor);
+    }
   }
   if (has_strength_) {  // end-of-step yield return with history (E53)
     PhaseTimer::Scope s(timer_, ph_mat_);
@@ -119,6 +126,13 @@ void Simulation::step() {
 }
 
 void Simulation::evaluate_rates() {
+  if (summation_density_) {  // E80: density by kernel summation at the current positions
+    PhaseTimer::Scope s(timer_, ph_grad_);
+    halo_.apply(ps_, {F::position.index, F::smoothing_length.index});
+    compute_summation_density(ps_, nl_, pair_opt_.kernel, rho_sum_);
+    auto rho = ps_[F::density];
+    for (std::size_t i = 0; i < ps_.n_owned(); ++i) rho[i] = rho_sum_[i];
+  }
   {
     PhaseTimer::Scope s(timer_, ph_mat_);
     update_materials();

@@ -94,6 +94,8 @@ class Simulation {
   DtVote vote_;
   std::int64_t step_ = 0, rebuilds_ = 0, pairs_total_ = 0;
   bool force_rebuild_ = true;
+  bool summation_density_ = false;   // run.continuity = "summation" (E80)
+  std::vector<double> rho_sum_;      // its density at the last evaluation, owned order
   bool has_strength_ = false;        // some material has a strength model (gradients, S, c_L)
   std::size_t snapshot_index_ = 0;   // snapshots written so far
   std::size_t next_time_index_ = 0;  // into cfg_.output.snapshot_times
