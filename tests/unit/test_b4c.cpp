@@ -205,6 +205,11 @@ TEST(B4cStrength, RegistryEntryAndTableISets) {
   EXPECT_DOUBLE_EQ(m.def().params.get("P_i0"), 2.3);
   EXPECT_DOUBLE_EQ(b4c("b4c_hard").def().params.get("sigma_fmax"), 8.5);
   EXPECT_DOUBLE_EQ(b4c("b4c_adjusted").def().params.get("sigma_i0"), 10.0);
+  // The Table I sets select the kinetic failure law (J10, docs/strength.md sec. 4); a deck key
+  // still overrides it.
+  for (const char* set : {"b4c_hard", "b4c_soft", "b4c_adjusted"})
+    EXPECT_DOUBLE_EQ(b4c(set).def().params.get("damage_law"), 1.0) << set;
+  EXPECT_DOUBLE_EQ(b4c("b4c_soft", {{"damage_law", 0.0}}).def().params.get("damage_law"), 0.0);
 }
 
 TEST(B4cStrength, LimitAtGivenPressureDamageAndRateMatchesHandValues) {
@@ -234,7 +239,7 @@ TEST(B4cStrength, LimitAtGivenPressureDamageAndRateMatchesHandValues) {
 }
 
 TEST(B4cStrength, CorrectStateGrowsDamageAndBulking) {
-  const Material m = b4c("b4c_adjusted");
+  const Material m = b4c("b4c_adjusted", {{"damage_law", 0.0}});  // JH-2 accumulation (J9)
   ParticleStore ps = store_for(m, 2, 2.51);
   ps.enable(F::strain_rate.index);
   set_state(ps, 0, rho_at(8.0), 0.0, 0.1);  // far beyond sigma_i: JH-2 damage, bulking
@@ -259,7 +264,7 @@ TEST(B4cStrength, CorrectStateGrowsDamageAndBulking) {
 }
 
 TEST(B4cStrength, KineticLawOption) {
-  const Material m = b4c("b4c_adjusted", {{"damage_law", 1.0}, {"tau_f", 0.01}});
+  const Material m = b4c("b4c_adjusted", {{"tau_f", 0.01}});  // kinetic law: the set's default
   ParticleStore ps = store_for(m, 1, 2.51);
   ps.enable(F::strain_rate.index);
   set_state(ps, 0, rho_at(8.0), 0.0, 0.1);

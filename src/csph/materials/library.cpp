@@ -124,7 +124,8 @@ const std::vector<LibraryStrength>& strength_library() {
        {{"shear_modulus", 49.0}, {"yield_stress", 0.36}},
        "Steinberg G0, Y0 via Uintah SCG_LithiumFluoride.xml [checked]"},
       // B4C: shell-paper Table I columns (a), (b), (c); G and the rest from the JH-2 base
-      // (johnson_holmquist defaults; physics-notes 7.2).
+      // (johnson_holmquist defaults; physics-notes 7.2). Damage by the explicit kinetic law (J10,
+      // tau_f default): the paper's D "gradually changed from 0 to 1" (docs/strength.md sec. 4).
       {"b4c_hard",
        "johnson_holmquist",
        {{"sigma_i0", 6.7},
@@ -132,8 +133,9 @@ const std::vector<LibraryStrength>& strength_library() {
         {"P_i0", 2.3},
         {"sigma_f0", 5.0},
         {"sigma_fmax", 8.5},
-        {"P_f0", 5.0}},
-       "shell-paper Table I(a) [reference paper]"},
+        {"P_f0", 5.0},
+        {"damage_law", 1.0}},
+       "shell-paper Table I(a) [reference paper]; kinetic damage J10"},
       {"b4c_soft",
        "johnson_holmquist",
        {{"sigma_i0", 6.7},
@@ -141,8 +143,9 @@ const std::vector<LibraryStrength>& strength_library() {
         {"P_i0", 2.3},
         {"sigma_f0", 1.0},
         {"sigma_fmax", 2.0},
-        {"P_f0", 2.0}},
-       "shell-paper Table I(b) [reference paper]"},
+        {"P_f0", 2.0},
+        {"damage_law", 1.0}},
+       "shell-paper Table I(b) [reference paper]; kinetic damage J10"},
       {"b4c_adjusted",
        "johnson_holmquist",
        {{"sigma_i0", 10.0},
@@ -150,8 +153,9 @@ const std::vector<LibraryStrength>& strength_library() {
         {"P_i0", 6.0},
         {"sigma_f0", 1.0},
         {"sigma_fmax", 2.0},
-        {"P_f0", 6.0}},
-       "shell-paper Table I(c) [reference paper]"},
+        {"P_f0", 6.0},
+        {"damage_law", 1.0}},
+       "shell-paper Table I(c) [reference paper]; kinetic damage J10"},
   };
   return lib;
 }
