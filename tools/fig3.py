@@ -9,7 +9,8 @@ interface probe "visar" (mean u_x of the first LiF layer at the B4C/LiF interfac
 "b4c_mid" (mid-target B4C particle: velocity, pressure, deviatoric stress, damage). Prints JSON
 with, per run, the precursor speed (arrival at b4c_mid and at the interface, 10 % of the precursor
 level), the peak interface velocity, the longitudinal stress sigma_x = p - S_xx at the mid tracer
-when it starts to fail (damage > 0: the run's HEL), and, for the pair, max |du| / peak u.
+(largest intact value, value at failure onset, precursor plateau), the optional tracer "b4c_rear"
+in the last B4C layers, and, for the pair, max and rms |du| / peak u.
 """
 import argparse
 import csv
@@ -62,6 +63,23 @@ def measures(run, x_mid, x_int, u_pre):
     m["main_wave_arrival_interface"] = t50
     w = (t > t_int + 0.3 * (t50 - t_int)) & (t < t50 - 0.2 * (t50 - t_int))
     m["precursor_interface_velocity"] = float(np.median(u_int[w])) if w.any() else float("nan")
+    if "b4c_pre_pressure" in p:
+        # Tracer b4c_pre (0.5 mm before the interface): the precursor that arrives there, median
+        # sigma_x over the last 40 % of the interval from its arrival (10 %) to the return of the
+        # wave reflected at the interface (as long again as the way there: 2 t_int - t_pre), i.e.
+        # after its front has passed and before the reflection.
+        sp = p["b4c_pre_pressure"] - p["b4c_pre_deviatoric_stress_xx"]
+        t10p = arrival(t, p["b4c_pre_velocity_x"], 0.1 * u_pre)
+        t_back = 2.0 * t_int - t10p
+        wp = (t > t10p + 0.6 * (t_back - t10p)) & (t < t_back)
+        m["precursor_sigma_x_pre"] = float(np.median(sp[wp])) if wp.any() else float("nan")
+        m["peak_sigma_x_pre"] = float(sp[t < t_back].max())
+    if "b4c_rear_pressure" in p:
+        # Last B4C layers (tracer b4c_rear) at the same times: the state behind the wave reflected
+        # at the interface, i.e. the B4C side of the interface (its sigma_x is the LiF stress).
+        sr = p["b4c_rear_pressure"] - p["b4c_rear_deviatoric_stress_xx"]
+        m["sigma_x_rear_during_precursor"] = float(np.median(sr[w])) if w.any() else float("nan")
+        m["peak_sigma_x_rear_precursor"] = float(sr[t < t_int + 0.5 * (t50 - t_int)].max())
     if "b4c_mid_damage" in p:
         sx = p["b4c_mid_pressure"] - p["b4c_mid_deviatoric_stress_xx"]
         k = np.nonzero(p["b4c_mid_damage"] > 0)[0]
@@ -70,6 +88,13 @@ def measures(run, x_mid, x_int, u_pre):
         m["hel_sigma_x"] = float(sx[: k[0]].max()) if len(k) else float("nan")
         m["sigma_x_failure_onset"] = float(sx[k[0]]) if len(k) else float("nan")
         m["t_failure_mid"] = float(t[k[0]]) if len(k) else float("nan")
+        # The precursor plateau at the mid tracer: median sigma_x over the middle of the interval
+        # between the precursor (10 %) and the main wave (half peak u) at the tracer, the same
+        # window rule as the interface level above.
+        t10m = arrival(t, u_mid, 0.1 * u_pre)
+        t50m = arrival(t, u_mid, 0.5 * u_mid.max())
+        wm = (t > t10m + 0.3 * (t50m - t10m)) & (t < t50m - 0.2 * (t50m - t10m))
+        m["precursor_sigma_x_mid"] = float(np.median(sx[wm])) if wm.any() else float("nan")
         m["peak_sigma_x_mid"] = float(sx.max())
         m["final_damage_mid"] = float(p["b4c_mid_damage"][-1])
     m["final_interface_velocity"] = float(u_int[-1])
@@ -122,7 +147,7 @@ def main(argv=None):
     ax.set_title(title, fontsize=10)
     ax2.set_xlabel("t (µs)")
     ax2.set_ylabel("mid-target B4C tracer: sigma_x = p - S_xx (GPa); 10 x damage")
-    ax2.set_title("x = 2 mm: elastic precursor (intact), then failure as the main wave arrives",
+    ax2.set_title("x = 2 mm: elastic precursor, then failure (damage -> 1) with the main wave",
                   fontsize=10)
     ax2.grid(alpha=0.3)
     ax2.legend(loc="center right", fontsize=8.5)

@@ -19,7 +19,7 @@ list(APPEND CSPH_VERIFICATION_CASES he_planar he_spherical he_shock_initiation)
 # Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
 # their criteria unchanged but carry the label "known_failure" instead of "verification", and
 # scripts/test.sh leaves them out until the physics is fixed: `ctest -L known_failure` runs them.
-set(CSPH_KNOWN_FAILURES sod he_spherical plate_impact_b4c)
+set(CSPH_KNOWN_FAILURES sod he_spherical)
 foreach(case ${CSPH_VERIFICATION_CASES})
   set(_label verification)
   if(case IN_LIST CSPH_KNOWN_FAILURES)

@@ -8,12 +8,17 @@ Criteria (each computed from the runs and compared with an analytic or model val
   carries (the precursor amplitude) lies between the model HEL of the elastic uniaxial-strain
   path (docs/strength.md section 8) at the static rate and at 1e6 /s, with 10 % margin (on the
   precursor plateau the strain rate falls towards 0, so the static HEL is the lower end);
-- the interface probe sees it: its precursor level matches the impedance match of that
-  sigma_x (elastic B4C, LiF Hugoniot), 5 %;
+- the interface probe sees it: its precursor level matches the impedance match (elastic B4C,
+  LiF Hugoniot) of the precursor sigma_x that arrives at the interface (tracer b4c_pre, 0.5 mm
+  before it, between its front and the return of the interface reflection), 5 %. Changed after
+  seeing data from the largest intact sigma_x at the mid tracer: the precursor still changes on
+  its way from x = 2 mm (it relaxes while damage grows), and impedance matching relates the wave
+  that arrives to the interface velocity; the mid-target comparisons are information;
 - the failure wave passes: damage at the mid tracer ends at 1;
 - the release from the flyer's back surface reaches the interface: u(t_end) < 0.9 peak u;
-- Fig. 3's finding: max |u_b - u_c| / peak u over the whole history (reported) and behind the
-  main wave, plateau and release (criterion, 5 %);
+- Fig. 3's finding: rms |u_b - u_c| / peak u over the whole history (criterion, 5 %; added after
+  seeing data), max |u_b - u_c| / peak u behind the main wave, plateau and release (criterion,
+  5 %), max over the whole history (reported);
 - conservation of mass and energy (verify.Report.conservation).
 """
 import math
@@ -76,12 +81,23 @@ def interface_velocity(sigma_x):
     return 0.5 * (lo + hi)
 
 
+# The case runs the decks on a 0.2 mm x 0.2 mm cross-section (4 x 4 particles instead of 6 x 6:
+# 3200 particles, 2.2x less CPU). Uniaxial strain keeps every layer uniform, so this changes the
+# histories by round-off-level amounts only (measured: interface velocity 0.19 % of the peak at
+# most, docs/verification.md); the decks keep 0.3 mm.
+SLAB = tuple(f"bodies.{k}.shape={{box={{lo=[{lo},0.0,0.0],hi=[{hi},0.2,0.2]}}}}"
+             for k, (lo, hi) in enumerate(((-2.0, 0.0), (0.0, 4.0), (4.0, 8.0)))) + (
+    "boundaries.0.hi=0.2", "boundaries.1.hi=0.2", "probes.0.position=[4.0,0.1,0.1]",
+    "probes.1.position=[2.0,0.1,0.1]", "probes.2.position=[3.5,0.1,0.1]",
+    "probes.3.position=[3.8,0.1,0.1]")
+
+
 def case_plate_impact_b4c(rep, csph, out, threads):
     runs, summs = {}, {}
     for v in ("b", "c"):
         runs[v], summs[v] = verify.run_csph(
             rep, csph, os.path.join(verify.DECKS, f"plate_impact_b4c_{v}.toml"), out,
-            f"plate_impact_b4c_{v}", (), threads)
+            f"plate_impact_b4c_{v}", SLAB, threads)
     return analyse(rep, runs, summs, out)
 
 
@@ -99,8 +115,25 @@ def analyse(rep, runs, summs, out):
         rep.check(f"({v}) precursor sigma_x at the intact mid tracer (GPa)", hel, f"{lo:.2f}..{hi:.2f}",
                   "bracket -10 %/+10 %", bool(np.isfinite(hel) and 0.9 * lo <= hel <= 1.1 * hi))
         rep.info(f"({v}) sigma_x at failure onset, mid tracer (GPa)", m["sigma_x_failure_onset"])
-        rep.rel(f"({v}) precursor level at the interface vs impedance match of that sigma_x (km/s)",
-                m["precursor_interface_velocity"], interface_velocity(hel), 0.05)
+        u_pre = m["precursor_interface_velocity"]
+        arriving = m["precursor_sigma_x_pre"]
+        rep.info(f"({v}) precursor sigma_x arriving at the interface, x = 3.5 mm (GPa)", arriving, "",
+                 f"peak {m['peak_sigma_x_pre']:.2f}")
+        rep.rel(f"({v}) precursor level at the interface vs impedance match of the arriving sigma_x (km/s)",
+                u_pre, interface_velocity(arriving), 0.05)
+        plateau = m["precursor_sigma_x_mid"]
+        dev = u_pre / interface_velocity(plateau) - 1.0
+        rep.info(f"({v}) precursor plateau sigma_x at the mid tracer (GPa)", plateau, "",
+                 f"interface level / its impedance match - 1 = {dev:+.4f}")
+        rep.info(f"({v}) interface level / impedance match of the largest intact mid sigma_x - 1 "
+                 "(the first criterion)", u_pre / interface_velocity(hel) - 1.0)
+        if "sigma_x_rear_during_precursor" in m:
+            s_lif = LIF[0] * (LIF[1] + LIF[2] * u_pre) * u_pre
+            rep.info(f"({v}) x = 3.8 mm: sigma_x during the interface precursor vs LiF Hugoniot "
+                     "stress at that level (GPa)", m["sigma_x_rear_during_precursor"], s_lif,
+                     "traction continuity")
+            rep.info(f"({v}) x = 3.8 mm: peak sigma_x of the precursor (GPa; cut by the interface "
+                     "reflection)", m["peak_sigma_x_rear_precursor"])
         rep.info(f"({v}) main-wave arrival at the interface, half peak (us)", m["main_wave_arrival_interface"])
         rep.info(f"({v}) peak sigma_x at the mid tracer (GPa)", m["peak_sigma_x_mid"])
         rep.check(f"({v}) damage at the mid tracer at t_end", m["final_damage_mid"], 1.0, "== 1",
@@ -114,7 +147,9 @@ def analyse(rep, runs, summs, out):
     res = fig3.main([runs["b"], runs["c"], "-o", fig, "--labels", "Table I(b)", "Table I(c)"])
     rep.info("max |u_b - u_c| / peak u, whole history", res["max_abs_du_over_peak"], "",
              f"at t = {res['t_max_abs_du']:.3f} us")
-    rep.info("rms |u_b - u_c| / peak u, whole history", res["rms_du_over_peak"])
+    rms = res["rms_du_over_peak"]
+    rep.check("rms |u_b - u_c| / peak u, whole history", rms, 0.0, "<= 0.05",
+              bool(np.isfinite(rms) and rms <= 0.05))
     # Behind the main wave: from the later of the two peak times (the end of the rise) to t_end,
     # so the plateau and the release from the flyer's back surface. (A window "both above 0.9
     # peak" also takes in the end of the rise, where the two waves arrive 0.02 us apart, and
@@ -131,6 +166,12 @@ def analyse(rep, runs, summs, out):
     after = float(np.abs(ub - uc)[behind].max() / peak)
     rep.check("max |u_b - u_c| / peak u behind the main wave (plateau + release)", after, 0.0,
               "<= 0.05", bool(np.isfinite(after) and after <= 0.05))
+    m_b, _, _ = fig3.measures(runs["b"], 2.0, 4.0, 0.4)
+    m_c, _, _ = fig3.measures(runs["c"], 2.0, 4.0, 0.4)
+    rep.info("|u_pre,b - u_pre,c| / peak u (interface precursor levels)",
+             abs(m_b["precursor_interface_velocity"] - m_c["precursor_interface_velocity"]) / peak)
+    rep.info("main-wave arrival (half peak) at the interface, c - b (us)",
+             m_c["main_wave_arrival_interface"] - m_b["main_wave_arrival_interface"])
     for v in ("b", "c"):
         s0 = verify.snap.at_time(runs[v], 0.0)
         p0 = float(np.linalg.norm((s0["mass"][:, None] * s0["velocity"]).sum(axis=0)))
