@@ -13,8 +13,10 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,30 @@ double cpu_seconds() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// FNV-1a over the bits of the owned state (position, velocity, density, energy, deviatoric
+// stress), in store order: equal hashes mean an optimisation left the trajectory bitwise unchanged.
+std::uint64_t state_hash(const csph::ParticleStore& ps) {
+  std::uint64_t hsh = 1469598103934665603ull;
+  auto mix = [&](const void* p, std::size_t bytes) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t k = 0; k < bytes; ++k) hsh = (hsh ^ c[k]) * 1099511628211ull;
+  };
+  const auto x = ps[csph::F::position];
+  const auto v = ps[csph::F::velocity];
+  const auto rho = ps[csph::F::density];
+  const auto e = ps[csph::F::specific_energy];
+  std::span<const csph::SymTensor3> S;
+  if (ps.enabled(csph::F::deviatoric_stress)) S = ps[csph::F::deviatoric_stress];
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    mix(&x[i], sizeof(x[i]));
+    mix(&v[i], sizeof(v[i]));
+    mix(&rho[i], sizeof(rho[i]));
+    mix(&e[i], sizeof(e[i]));
+    if (!S.empty()) mix(&S[i], sizeof(S[i]));
+  }
+  return hsh;
 }
 
 int run(int argc, char** argv) {
@@ -87,6 +113,8 @@ int run(int argc, char** argv) {
   const auto& secs = sim.timer().seconds();
   for (std::size_t k = 0; k < names.size(); ++k)
     fmt::print("  {:<12} {:8.3f} s\n", names[k], secs[k] - (k < ph0.size() ? ph0[k] : 0.0));
+  fmt::print("state hash (position, velocity, density, energy, S bits): {:016x}\n",
+             state_hash(sim.particles()));
   fmt::print(
       "RESULT particles={} threads={} steps={} wall_s={:.3f} psteps_per_s_core={:.4g} "
       "psteps_per_s_core_median={:.4g} psteps_per_cpu_s={:.4g} neighbours={:.2f}\n",

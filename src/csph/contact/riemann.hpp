@@ -32,12 +32,26 @@ inline Star acoustic(const Side& L, const Side& R) {
 
 // Two-shock Dukowicz solver: each side's wave curve is the parabola of the linear Us-up Hugoniot
 // p - p_k = rho_k (c_k + s_k |du|) |du|, continued as a monotone parabola for rarefaction.
-inline Star dukowicz(const Side& L, const Side& R) {
-  const double umax = L.u + L.c / (2.0 * L.s);
-  const double umin = R.u - R.c / (2.0 * R.s);
-  const double plmin = L.p - L.rho * L.c * L.c / (4.0 * L.s);
-  const double prmin = R.p - R.rho * R.c * R.c / (4.0 * R.s);
-  const double bl = L.rho * L.s, br = R.rho * R.s;
+// The per-particle part of a side's wave curve: the vertex offsets c/(2s) and rho c^2/(4s) and
+// the slope rho s (a pair loop computes them once per particle instead of once per pair).
+struct DukowiczSide {
+  double u_off;  // c / (2 s): u_max = u + u_off (left), u_min = u - u_off (right)
+  double p_off;  // rho c^2 / (4 s): p_min = p - p_off
+  double b;      // rho s
+};
+
+inline DukowiczSide dukowicz_side(double rho, double c, double s) {
+  return {c / (2.0 * s), rho * c * c / (4.0 * s), rho * s};
+}
+
+// Left state (ul, pl), right state (ur, pr) with their per-particle parts.
+inline Star dukowicz(double ul, double pl, const DukowiczSide& L, double ur, double pr,
+                     const DukowiczSide& R) {
+  const double umax = ul + L.u_off;
+  const double umin = ur - R.u_off;
+  const double plmin = pl - L.p_off;
+  const double prmin = pr - R.p_off;
+  const double bl = L.b, br = R.b;
   auto PL = [&](double u) { return plmin - bl * std::abs(u - umax) * (u - umax); };
   auto PR = [&](double u) { return prmin + br * std::abs(u - umin) * (u - umin); };
 
@@ -62,6 +76,11 @@ inline Star dukowicz(const Side& L, const Side& R) {
     }
   }
   return {u, 0.5 * (PL(u) + PR(u))};
+}
+
+inline Star dukowicz(const Side& L, const Side& R) {
+  return dukowicz(L.u, L.p, dukowicz_side(L.rho, L.c, L.s), R.u, R.p,
+                  dukowicz_side(R.rho, R.c, R.s));
 }
 
 enum class SolverKind { dukowicz, acoustic };

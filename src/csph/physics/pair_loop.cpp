@@ -17,33 +17,39 @@ inline double minmod(double a, double b) {
   return std::abs(a) < std::abs(b) ? a : b;
 }
 
+// The partner's rate entries of one pair: its own rows in the rate columns or its row of the slab
+// buffer (ax ay az drho de vsig).
+struct PartnerRow {
+  double* a;  // 3 doubles
+  double *dr, *de, *vs;
+};
+
 // One pair with strength on at least one side (E54-E57): normal part from the Riemann solution
 // (u*, P*) of the caller, tangential part from the acoustic shear problem (option B). The pair
 // traction T = sigma*.G (G = e, or the corrected direction) enters a, drho/dt and de/dt of both
-// sides antisymmetrically, so momentum and energy are conserved pair by pair.
+// sides antisymmetrically, so momentum and energy are conserved pair by pair. Sei, Sej: S_k.e;
+// sni, snj: e.S_k.e.
 template <bool Correct>
 inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, double f, double vsig,
-                       std::size_t j, std::size_t n, const Vec3& vi, const Vec3& vj, double rhoi,
-                       double rhoj, double mi, double mj, const SymTensor3& Si,
-                       const SymTensor3& Sj, const SymTensor3& Di, const SymTensor3& Dj,
-                       const Vec3& wi, const Vec3& wj, double Gi, double Gj, const SymTensor3& Ki,
-                       const SymTensor3& Kj, bool mean_continuity, double* bi, double* bj) {
+                       const Vec3& vi, const Vec3& vj, double rhoi, double rhoj, double mi,
+                       double mj, const SymTensor3& Si, const SymTensor3& Sj, const Vec3& Sei,
+                       const Vec3& Sej, double sni, double snj, const Vec3& Dei, const Vec3& Dej,
+                       const Vec3& wi, const Vec3& wj, double zi, double zj, const Vec3& G,
+                       bool mean_continuity, double* bi, const PartnerRow* pj) {
   using contact::tangential;
   // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). A
   // ghost carries the transformed spin (det(R) R w), so the pair (i, j') across a periodic face
   // is the exact image of (j, i') and momentum is conserved.
   const Vec3 w = 0.5 * (wi + wj);
-  const Vec3 De = 0.5 * (Di.dot(e) + Dj.dot(e));
+  const Vec3 De = 0.5 * (Dei + Dej);
   const Vec3 wxe{w.y * e.z - w.z * e.y, w.z * e.x - w.x * e.z, w.x * e.y - w.y * e.x};
   const Vec3 dv_lin = tangential(r * (De + wxe), e);
-  const contact::ShearStar ss = contact::shear_star(
-      std::sqrt(Gi * rhoi), std::sqrt(Gj * rhoj), tangential(vi, e), tangential(vj, e),
-      tangential(Si.dot(e), e), tangential(Sj.dot(e), e), dv_lin);
+  const contact::ShearStar ss = contact::shear_star(zi, zj, tangential(vi, e), tangential(vj, e),
+                                                    Sei - sni * e, Sej - snj * e, dv_lin);
   const Vec3 vstar = ustar * e + ss.v;
-  Vec3 G = e, T = ss.t - pstar * e;  // sigma*.e = -P* e + t*_tau
+  Vec3 T = ss.t - pstar * e;  // sigma*.e = -P* e + t*_tau
   if constexpr (Correct) {
     // sigma* = -P* I + t*_tau (x) e + e (x) t*_tau + P_tau S_mean P_tau, applied to G (E57).
-    G = 0.5 * (Ki.dot(e) + Kj.dot(e));
     const SymTensor3 Sm = 0.5 * (Si + Sj);
     const Vec3 Gt = tangential(G, e);
     T = (-pstar) * G + dot(e, G) * ss.t + dot(ss.t, G) * e + tangential(Sm.dot(Gt), e);
@@ -57,13 +63,13 @@ inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, doub
   bi[3] += mj * wdi * f * rhoi * rhoi;
   bi[4] += mj * f * ei;
   bi[5] = std::max(bi[5], vsig);
-  if (j < n) {
-    bj[0] -= mi * f * T.x;
-    bj[1] -= mi * f * T.y;
-    bj[2] -= mi * f * T.z;
-    bj[3] += mi * wdj * f * rhoj * rhoj;
-    bj[4] += mi * f * ej;
-    bj[5] = std::max(bj[5], vsig);
+  if (pj) {
+    pj->a[0] -= mi * f * T.x;
+    pj->a[1] -= mi * f * T.y;
+    pj->a[2] -= mi * f * T.z;
+    *pj->dr += mi * wdj * f * rhoj * rhoj;
+    *pj->de += mi * f * ej;
+    *pj->vs = std::max(*pj->vs, vsig);
   }
 }
 
@@ -105,6 +111,18 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
   std::span<const Vec3> sp;
   if constexpr (Solid) S = ps[F::deviatoric_stress], sp = ps[F::spin];
 
+  // The per-particle constants of the pair formulas, owned and ghosts.
+  std::vector<PairSideConst>& sc = ws.side;
+  sc.resize(ps.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    PairSideConst& q = sc[k];
+    q.c3 = c[k] / 3.0;
+    q.duk = contact::dukowicz_side(rho[k], c[k], s[k]);
+    q.g = Solid ? gmat[mat[k]] : 0.0;
+    q.zs = Solid ? std::sqrt(q.g * rho[k]) : 0.0;
+  }
+
   const int nt = omp_get_max_threads();
   auto a = ps[F::acceleration];
   auto drho = ps[F::density_rate];
@@ -134,8 +152,17 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
     // Layout per particle: ax ay az drho de vsig.
     for (std::size_t i = tr.lo; i < end; ++i) {
       const Vec3 xi = x[i], vi = v[i];
-      const double rhoi = rho[i], hi = h[i], mi = m[i];
-      double bi[6], tj[6];
+      const double rhoi = rho[i], hi = h[i], mi = m[i], pi = p[i], ci = c[i], si = s[i];
+      const double pfi = pf[i];
+      const PairSideConst qi = sc[i];
+      Vec3 gpi{};
+      SymTensor3 sri{}, kci{}, Si{};
+      Vec3 wi{};
+      if constexpr (Reconstruct) gpi = gp[i];
+      if constexpr (Reconstruct || Solid) sri = sr[i];
+      if constexpr (Correct) kci = kc[i];
+      if constexpr (Solid) Si = S[i], wi = sp[i];
+      double bi[6];
       rows.load(i, bi);
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
@@ -148,84 +175,97 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         const double r = std::sqrt(r2);
         const Vec3 e = (1.0 / r) * d;
         const double gw = -Kernel::grad(r, hij);
-        const double ul = dot(vi, e), ur = dot(v[j], e);
-        double pl = p[i], pr = p[j], ulr = ul, urr = ur;
+        const Vec3 vj = v[j];
+        const double ul = dot(vi, e), ur = dot(vj, e);
+        const double pj = p[j], rhoj = rho[j];
+        const PairSideConst& qj = sc[j];
+        double pl = pi, pr = pj, ulr = ul, urr = ur;
         [[maybe_unused]] bool solid = false;
+        [[maybe_unused]] Vec3 Sei, Sej, Dei, Dej;
+        [[maybe_unused]] double sni = 0, snj = 0;
         if constexpr (Solid) {
           // Normal traction into the same solver: p^R_k = p_k - e.S_k.e (E54).
-          solid = gmat[mat[i]] > 0 || gmat[mat[j]] > 0;
-          if (solid) pl -= dot(e, S[i].dot(e)), pr -= dot(e, S[j].dot(e));
+          solid = qi.g > 0 || qj.g > 0;
+          if (solid) {
+            Sei = Si.dot(e), Sej = S[j].dot(e);
+            sni = dot(e, Sei), snj = dot(e, Sej);
+            pl -= sni, pr -= snj;
+          }
         }
+        if constexpr (Reconstruct || Solid) Dei = sri.dot(e), Dej = sr[j].dot(e);
         if constexpr (Reconstruct) {
           // Limited linear states at the contact point (E35); first order in strong compression
           // (E36), where the Riemann solver's dissipation is wanted.
-          if (ul - ur < std::min(c[i], c[j]) / 3.0) {
+          if (ul - ur < std::min(qi.c3, qj.c3)) {
             const double half = 0.5 * r;
-            const double dp = 0.5 * (p[j] - p[i]), du = 0.5 * (ur - ul);
-            pl += minmod(dot(gp[i], e) * half, dp);
+            const double dp = 0.5 * (pj - pi), du = 0.5 * (ur - ul);
+            pl += minmod(dot(gpi, e) * half, dp);
             pr -= minmod(dot(gp[j], e) * half, dp);
-            ulr += minmod(dot(e, sr[i].dot(e)) * half, du);
-            urr -= minmod(dot(e, sr[j].dot(e)) * half, du);
+            ulr += minmod(dot(e, Dei) * half, du);
+            urr -= minmod(dot(e, Dej) * half, du);
           }
         }
-        const contact::Star st = solve(contact::Side{rhoi, ulr, pl, c[i], s[i]},
-                                       contact::Side{rho[j], urr, pr, c[j], s[j]});
+        const double cj = c[j], sj = s[j];
+        const contact::Star st = solve(contact::Side{rhoi, ulr, pl, ci, si},
+                                       contact::Side{rhoj, urr, pr, cj, sj}, qi, qj);
         // The linear-Hugoniot wave curves continue into tension; a contact carries no more
         // tension than the weaker side allows (a gas none: physics-notes section 4, caution 1).
-        const double pstar = std::max(st.p, std::max(pf[i], pf[j]));
-        const double f = 2.0 * gw / (rhoi * rho[j]);
+        const double pstar = std::max(st.p, std::max(pfi, pf[j]));
+        const double f = 2.0 * gw / (rhoi * rhoj);
         const double fp = pstar * f;
-        const double vsig = std::max(c[i], c[j]) + std::max(s[i], s[j]) * std::max(0.0, ul - ur);
-        if constexpr (Solid) {
-          if (solid) {
-            double* bj = j >= n ? nullptr : j < end ? (rows.load(j, tj), tj) : &b[6 * (j - end)];
-            solid_pair<Correct>(e, r, pstar, st.u, f, vsig, j, n, vi, v[j], rhoi, rho[j], mi, m[j],
-                                S[i], S[j], sr[i], sr[j], sp[i], sp[j], gmat[mat[i]], gmat[mat[j]],
-                                kc[i], kc[j], opt.mean_continuity, bi, bj);
-            if (bj == tj) rows.store(j, tj);
-            continue;
-          }
-        }
+        const double vsig = std::max(ci, cj) + std::max(si, sj) * std::max(0.0, ul - ur);
         // Pair gradient direction: e, or with kernel-gradient correction the symmetric
         // G = (M_i^-1 + M_j^-1) e / 2 (E37), which keeps the pair terms antisymmetric.
         Vec3 G = e;
+        if constexpr (Correct) G = 0.5 * (kci.dot(e) + kc[j].dot(e));
+        // An owned partner gets the mirrored terms (ghost contributions belong to their source):
+        // its own rows straight in the rate columns, else its row of the slab buffer.
+        PartnerRow pjr{};
+        if (j < n) {
+          if (j < end)
+            pjr = {ad + 3 * j, &drho[j], &de[j], &vs[j]};
+          else {
+            double* const bj = &b[6 * (j - end)];
+            pjr = {bj, bj + 3, bj + 4, bj + 5};
+          }
+        }
+        if constexpr (Solid) {
+          if (solid) {
+            solid_pair<Correct>(e, r, pstar, st.u, f, vsig, vi, vj, rhoi, rhoj, mi, m[j], Si, S[j],
+                                Sei, Sej, sni, snj, Dei, Dej, wi, sp[j], qi.zs, qj.zs, G,
+                                opt.mean_continuity, bi, j < n ? &pjr : nullptr);
+            continue;
+          }
+        }
         Vec3 vstar_i{}, vstar_j{};  // v_i - v*, v* - v_j with v* = u* e + mean tangential part
         if constexpr (Correct) {
-          G = 0.5 * (kc[i].dot(e) + kc[j].dot(e));
-          const Vec3 vt = 0.5 * ((vi - ul * e) + (v[j] - ur * e));
-          const Vec3 vs = st.u * e + vt;
-          vstar_i = vi - vs;
-          vstar_j = vs - v[j];
+          const Vec3 vt = 0.5 * ((vi - ul * e) + (vj - ur * e));
+          const Vec3 vsr = st.u * e + vt;
+          vstar_i = vi - vsr;
+          vstar_j = vsr - vj;
         }
-        const double wi = Correct ? dot(vstar_i, G) : ul - st.u;
-        const double wj = Correct ? dot(vstar_j, G) : st.u - ur;
+        const double wdi = Correct ? dot(vstar_i, G) : ul - st.u;
+        const double wdj = Correct ? dot(vstar_j, G) : st.u - ur;
         // Continuity (E47): the Riemann u* (E30, E37) or the pair mean, v* -> (v_i + v_j)/2.
-        double ci = wi, cj = wj;
+        double cdi = wdi, cdj = wdj;
         if (opt.mean_continuity) {
-          ci = Correct ? 0.5 * dot(vi - v[j], G) : 0.5 * (ul - ur);
-          cj = ci;
+          cdi = Correct ? 0.5 * dot(vi - vj, G) : 0.5 * (ul - ur);
+          cdj = cdi;
         }
         const double mj = m[j];
         bi[0] -= mj * fp * G.x;
         bi[1] -= mj * fp * G.y;
         bi[2] -= mj * fp * G.z;
-        bi[3] += mj * ci * f * rhoi * rhoi;
-        bi[4] += mj * fp * wi;
+        bi[3] += mj * cdi * f * rhoi * rhoi;
+        bi[4] += mj * fp * wdi;
         bi[5] = std::max(bi[5], vsig);
-        if (j < n) {  // owned partner: mirrored terms (ghost contributions belong to their source)
-          // Own row: straight into the rate columns; else the slab buffer.
-          const bool own = j < end;
-          double* const bj = own ? nullptr : &b[6 * (j - end)];
-          double* const pa = own ? ad + 3 * j : bj;
-          double& bj3 = own ? drho[j] : bj[3];
-          double& bj4 = own ? de[j] : bj[4];
-          double& bj5 = own ? vs[j] : bj[5];
-          pa[0] += mi * fp * G.x;
-          pa[1] += mi * fp * G.y;
-          pa[2] += mi * fp * G.z;
-          bj3 += mi * cj * f * rho[j] * rho[j];
-          bj4 += mi * fp * wj;
-          bj5 = std::max(bj5, vsig);
+        if (j < n) {
+          pjr.a[0] += mi * fp * G.x;
+          pjr.a[1] += mi * fp * G.y;
+          pjr.a[2] += mi * fp * G.z;
+          *pjr.dr += mi * cdj * f * rhoj * rhoj;
+          *pjr.de += mi * fp * wdj;
+          *pjr.vs = std::max(*pjr.vs, vsig);
         }
       }
       rows.store(i, bi);
@@ -265,10 +305,14 @@ PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptio
   if (opt.solver == contact::SolverKind::acoustic)
     return pair_rates<Kernel, Reconstruct, Correct, Solid>(
         ps, nl, opt, ws,
-        [](const contact::Side& l, const contact::Side& r) { return contact::acoustic(l, r); });
+        [](const contact::Side& l, const contact::Side& r, const PairSideConst&,
+           const PairSideConst&) { return contact::acoustic(l, r); });
   return pair_rates<Kernel, Reconstruct, Correct, Solid>(
       ps, nl, opt, ws,
-      [](const contact::Side& l, const contact::Side& r) { return contact::dukowicz(l, r); });
+      [](const contact::Side& l, const contact::Side& r, const PairSideConst& ql,
+         const PairSideConst& qr) {
+        return contact::dukowicz(l.u, l.p, ql.duk, r.u, r.p, qr.duk);
+      });
 }
 
 // Solids take their own instantiation: a run without strength runs the fluid loop unchanged.

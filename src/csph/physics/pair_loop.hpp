@@ -33,12 +33,22 @@ struct PairStats {
   std::int64_t interacting_pairs = 0;  // pairs inside the kernel support this evaluation
 };
 
+// Per particle (owned and ghost), computed once per pair pass instead of once per pair; each entry
+// is the expression the pair formulas use, so the results are those of the per-pair evaluation.
+struct PairSideConst {
+  double c3 = 0;                // c / 3 (reconstruction switch, E36)
+  contact::DukowiczSide duk{};  // c/(2s), rho c^2/(4s), rho s (E20-E24)
+  double g = 0;                 // shear modulus of the particle's material (0: no strength)
+  double zs = 0;                // shear impedance sqrt(G rho) (E55)
+};
+
 // Per-thread accumulation buffers, kept between calls to avoid reallocation.
 struct PairWorkspace {
   // Per thread: 6 (pair loop) or 18 (gradients) doubles per particle of the slab [end, hi) beyond
   // its own block; the block itself accumulates in the output columns.
   std::vector<std::vector<double>> buf;
-  std::vector<ThreadRange> range;  // per thread, set by the last pass
+  std::vector<ThreadRange> range;   // per thread, set by the last pass
+  std::vector<PairSideConst> side;  // pair loop: per particle, owned and ghosts
 };
 
 // Computes acceleration, density_rate, energy_rate and signal_speed for the owned particles from
