@@ -29,13 +29,14 @@ struct PartnerRow {
 // traction T = sigma*.G (G = e, or the corrected direction) enters a, drho/dt and de/dt of both
 // sides antisymmetrically, so momentum and energy are conserved pair by pair. Sei, Sej: S_k.e;
 // sni, snj: e.S_k.e.
+// Inlined into the loop (GCC otherwise calls it, passing some thirty arguments per pair).
 template <bool Correct>
-inline void solid_pair(const Vec3& e, double r, double pstar, double ustar, double f, double vsig,
-                       const Vec3& vi, const Vec3& vj, double rhoi, double rhoj, double mi,
-                       double mj, const SymTensor3& Si, const SymTensor3& Sj, const Vec3& Sei,
-                       const Vec3& Sej, double sni, double snj, const Vec3& Dei, const Vec3& Dej,
-                       const Vec3& wi, const Vec3& wj, double zi, double zj, const Vec3& G,
-                       bool mean_continuity, double* bi, const PartnerRow* pj) {
+[[gnu::always_inline]] inline void solid_pair(
+    const Vec3& e, double r, double pstar, double ustar, double f, double vsig, const Vec3& vi,
+    const Vec3& vj, double rhoi, double rhoj, double mi, double mj, const SymTensor3& Si,
+    const SymTensor3& Sj, const Vec3& Sei, const Vec3& Sej, double sni, double snj, const Vec3& Dei,
+    const Vec3& Dej, const Vec3& wi, const Vec3& wj, double zi, double zj, const Vec3& G,
+    bool mean_continuity, double* bi, const PartnerRow* pj) {
   using contact::tangential;
   // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). A
   // ghost carries the transformed spin (det(R) R w), so the pair (i, j') across a periodic face
