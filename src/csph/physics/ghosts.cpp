@@ -79,4 +79,13 @@ void build_boundary_ghosts(std::span<const BoundarySpec> bounds, std::span<const
   }
 }
 
+std::vector<std::int32_t> periodic_image_sources(const HaloPlan& plan) {
+  std::vector<std::int32_t> src(plan.size(), -1);
+  for (std::size_t g = 0; g < plan.size(); ++g) {
+    const auto ti = static_cast<std::size_t>(plan.transform_index[g]);
+    if (plan.transforms[ti].identity_rotation) src[g] = plan.source[g];
+  }
+  return src;
+}
+
 }  // namespace csph

@@ -18,4 +18,9 @@ void wrap_into_domain(std::span<const BoundarySpec> bounds, ParticleStore& ps);
 void build_boundary_ghosts(std::span<const BoundarySpec> bounds, std::span<const Vec3> owned_x,
                            double margin, HaloPlan& plan);
 
+// Per ghost of the plan: its owned source where the ghost is a pure translation of it (a periodic
+// image, possibly composed), else -1 (a mirror image). The pair passes then evaluate a pair across
+// a periodic face once (physics/thread_range.hpp, pair_partner).
+std::vector<std::int32_t> periodic_image_sources(const HaloPlan& plan);
+
 }  // namespace csph

@@ -52,7 +52,8 @@ struct SumRows {
 };
 
 template <class Kernel>
-void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
+void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
+               std::span<const std::int32_t> image_source) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
   const auto v = ps[F::velocity];
@@ -81,7 +82,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
     std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
     // The static block of `omp for schedule(static)`: rows [lo, end) in the output columns, the
     // slab [end, hi) in the buffer.
-    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t);
+    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t, image_source);
     ws.range[static_cast<std::size_t>(t)] = tr;
     const std::size_t end = tr.end;
     b.assign(kStride * (tr.hi - end), 0.0);
@@ -94,6 +95,9 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
       rows.load(i, bi);
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+        // w: the index taking the mirrored terms (j, or the source of a periodic image).
+        const std::size_t w = pair_partner(image_source, n, i, j);
+        if (w == kSkipPair) continue;  // evaluated from the image's source
         const Vec3 d = x[j] - xi;
         const double r2 = norm2(d);
         const double hij = 0.5 * (hi + h[j]);
@@ -112,14 +116,14 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
         for (int c = 0; c < 3; ++c) bi[6 + c] += wi * dp * e[c];
         for (int a = 0; a < 3; ++a)
           for (int c = 0; c < 3; ++c) bi[9 + 3 * a + c] += wi * dv[a] * e[c];
-        if (j < n) {
+        if (w < n) {
           // Own row: straight into the columns (M, G_p, K[0..5], K[6..8]); else the slab buffer.
-          const bool own = j < end;
-          double* const bj = own ? nullptr : &b[kStride * (j - end)];
-          double* const pm = own ? kcd + 6 * j : bj;
-          double* const pg = own ? gpd + 3 * j : bj + 6;
-          double* const pk = own ? srd + 6 * j : bj + 9;
-          double* const pk2 = own ? spd + 3 * j : bj + 15;
+          const bool own = w < end;
+          double* const bj = own ? nullptr : &b[kStride * (w - end)];
+          double* const pm = own ? kcd + 6 * w : bj;
+          double* const pg = own ? gpd + 3 * w : bj + 6;
+          double* const pk = own ? srd + 6 * w : bj + 9;
+          double* const pk2 = own ? spd + 3 * w : bj + 15;
           for (int c = 0; c < 6; ++c) pm[c] += wj * r * mm[c];
           for (int c = 0; c < 3; ++c) pg[c] += wj * dp * e[c];
           for (int a = 0; a < 3; ++a)
@@ -173,10 +177,12 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
 }  // namespace
 
 void compute_gradients(ParticleStore& ps, const NeighborList& nl, kernels::KernelKind kernel,
-                       PairWorkspace& ws) {
+                       PairWorkspace& ws, std::span<const std::int32_t> image_source) {
+  CSPH_REQUIRE(image_source.empty() || image_source.size() == ps.n_ghost(),
+               "image_source: one entry per ghost");
   if (kernel == kernels::KernelKind::cubic_spline)
-    return gradients<kernels::CubicSpline>(ps, nl, ws);
-  gradients<kernels::WendlandC2>(ps, nl, ws);
+    return gradients<kernels::CubicSpline>(ps, nl, ws, image_source);
+  gradients<kernels::WendlandC2>(ps, nl, ws, image_source);
 }
 
 }  // namespace csph

@@ -7,13 +7,17 @@
 //   L_i   = [sum_j V_j (v_j - v_i) (x) |W'| e] M_i^-1         (L_ab = d v_a / d x_b)
 // with V_j = m_j / rho_j and gW at h_ij = (h_i + h_j)/2. Where M is ill-conditioned (free
 // surfaces, isolated particles) the uncorrected sums are used. Writes pressure_gradient,
-// strain_rate = sym(L) and spin (axial vector of skew(L)).
+// strain_rate = sym(L) and spin (axial vector of skew(L)). image_source as for compute_pair_rates:
+// a pair across a periodic face is evaluated once.
+#include <cstdint>
+#include <span>
+
 #include "csph/neighbors/neighbor_list.hpp"
 #include "csph/physics/pair_loop.hpp"
 
 namespace csph {
 
 void compute_gradients(ParticleStore& ps, const NeighborList& nl, kernels::KernelKind kernel,
-                       PairWorkspace& ws);
+                       PairWorkspace& ws, std::span<const std::int32_t> image_source = {});
 
 }  // namespace csph

@@ -91,7 +91,7 @@ struct RateRows {
 
 template <class Kernel, bool Reconstruct, bool Correct, bool Solid, class Solver>
 PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                     PairWorkspace& ws, Solver solve) {
+                     PairWorkspace& ws, std::span<const std::int32_t> image_source, Solver solve) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
   const auto v = ps[F::velocity];
@@ -142,7 +142,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
     std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
     // The static block of `omp for schedule(static)`: rows [lo, end) in the rate columns, the
     // slab [end, hi) in the buffer.
-    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t);
+    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t, image_source);
     ws.range[static_cast<std::size_t>(t)] = tr;
     const std::size_t end = tr.end;
     b.assign(6 * (tr.hi - end), 0.0);
@@ -167,6 +167,9 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
       rows.load(i, bi);
       for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+        // w: the index taking the mirrored terms (j, or the source of a periodic image).
+        const std::size_t w = pair_partner(image_source, n, i, j);
+        if (w == kSkipPair) continue;  // evaluated from the image's source
         const Vec3 d = x[j] - xi;
         const double r2 = norm2(d);
         const double hij = 0.5 * (hi + h[j]);
@@ -219,14 +222,15 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         // G = (M_i^-1 + M_j^-1) e / 2 (E37), which keeps the pair terms antisymmetric.
         Vec3 G = e;
         if constexpr (Correct) G = 0.5 * (kci.dot(e) + kc[j].dot(e));
-        // An owned partner gets the mirrored terms (ghost contributions belong to their source):
-        // its own rows straight in the rate columns, else its row of the slab buffer.
+        // An owned partner (or a periodic image's source) gets the mirrored terms (other ghost
+        // contributions belong to their source): its own rows straight in the rate columns, else
+        // its row of the slab buffer.
         PartnerRow pjr{};
-        if (j < n) {
-          if (j < end)
-            pjr = {ad + 3 * j, &drho[j], &de[j], &vs[j]};
+        if (w < n) {
+          if (w < end)
+            pjr = {ad + 3 * w, &drho[w], &de[w], &vs[w]};
           else {
-            double* const bj = &b[6 * (j - end)];
+            double* const bj = &b[6 * (w - end)];
             pjr = {bj, bj + 3, bj + 4, bj + 5};
           }
         }
@@ -234,7 +238,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
           if (solid) {
             solid_pair<Correct>(e, r, pstar, st.u, f, vsig, vi, vj, rhoi, rhoj, mi, m[j], Si, S[j],
                                 Sei, Sej, sni, snj, Dei, Dej, wi, sp[j], qi.zs, qj.zs, G,
-                                opt.mean_continuity, bi, j < n ? &pjr : nullptr);
+                                opt.mean_continuity, bi, w < n ? &pjr : nullptr);
             continue;
           }
         }
@@ -260,7 +264,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         bi[3] += mj * cdi * f * rhoi * rhoi;
         bi[4] += mj * fp * wdi;
         bi[5] = std::max(bi[5], vsig);
-        if (j < n) {
+        if (w < n) {
           pjr.a[0] += mi * fp * G.x;
           pjr.a[1] += mi * fp * G.y;
           pjr.a[2] += mi * fp * G.z;
@@ -302,14 +306,14 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
 
 template <class Kernel, bool Reconstruct, bool Correct, bool Solid>
 PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                      PairWorkspace& ws) {
+                      PairWorkspace& ws, std::span<const std::int32_t> img) {
   if (opt.solver == contact::SolverKind::acoustic)
     return pair_rates<Kernel, Reconstruct, Correct, Solid>(
-        ps, nl, opt, ws,
+        ps, nl, opt, ws, img,
         [](const contact::Side& l, const contact::Side& r, const PairSideConst&,
            const PairSideConst&) { return contact::acoustic(l, r); });
   return pair_rates<Kernel, Reconstruct, Correct, Solid>(
-      ps, nl, opt, ws,
+      ps, nl, opt, ws, img,
       [](const contact::Side& l, const contact::Side& r, const PairSideConst& ql,
          const PairSideConst& qr) {
         return contact::dukowicz(l.u, l.p, ql.duk, r.u, r.p, qr.duk);
@@ -319,30 +323,32 @@ PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptio
 // Solids take their own instantiation: a run without strength runs the fluid loop unchanged.
 template <class Kernel, bool Reconstruct, bool Correct>
 PairStats with_solid(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                     PairWorkspace& ws) {
+                     PairWorkspace& ws, std::span<const std::int32_t> img) {
   const bool any = ps.enabled(F::deviatoric_stress) &&
                    std::any_of(opt.shear_modulus.begin(), opt.shear_modulus.end(),
                                [](double g) { return g > 0; });
-  if (any) return with_solver<Kernel, Reconstruct, Correct, true>(ps, nl, opt, ws);
-  return with_solver<Kernel, Reconstruct, Correct, false>(ps, nl, opt, ws);
+  if (any) return with_solver<Kernel, Reconstruct, Correct, true>(ps, nl, opt, ws, img);
+  return with_solver<Kernel, Reconstruct, Correct, false>(ps, nl, opt, ws, img);
 }
 
 template <class Kernel>
 PairStats with_kernel(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                      PairWorkspace& ws) {
-  if (opt.reconstruct && opt.correct) return with_solid<Kernel, true, true>(ps, nl, opt, ws);
-  if (opt.reconstruct) return with_solid<Kernel, true, false>(ps, nl, opt, ws);
-  if (opt.correct) return with_solid<Kernel, false, true>(ps, nl, opt, ws);
-  return with_solid<Kernel, false, false>(ps, nl, opt, ws);
+                      PairWorkspace& ws, std::span<const std::int32_t> img) {
+  if (opt.reconstruct && opt.correct) return with_solid<Kernel, true, true>(ps, nl, opt, ws, img);
+  if (opt.reconstruct) return with_solid<Kernel, true, false>(ps, nl, opt, ws, img);
+  if (opt.correct) return with_solid<Kernel, false, true>(ps, nl, opt, ws, img);
+  return with_solid<Kernel, false, false>(ps, nl, opt, ws, img);
 }
 
 }  // namespace
 
 PairStats compute_pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                             PairWorkspace& ws) {
+                             PairWorkspace& ws, std::span<const std::int32_t> image_source) {
+  CSPH_REQUIRE(image_source.empty() || image_source.size() == ps.n_ghost(),
+               "image_source: one entry per ghost");
   if (opt.kernel == kernels::KernelKind::cubic_spline)
-    return with_kernel<kernels::CubicSpline>(ps, nl, opt, ws);
-  return with_kernel<kernels::WendlandC2>(ps, nl, opt, ws);
+    return with_kernel<kernels::CubicSpline>(ps, nl, opt, ws, image_source);
+  return with_kernel<kernels::WendlandC2>(ps, nl, opt, ws, image_source);
 }
 
 }  // namespace csph

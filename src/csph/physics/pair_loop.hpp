@@ -8,6 +8,7 @@
 //   de_i/dt   += 2 m_j P*/(rho_i rho_j) (u_L - u*) gW                     (E32)
 // and the mirrored terms for j, so momentum and energy are conserved pair by pair.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "csph/contact/riemann.hpp"
@@ -54,8 +55,10 @@ struct PairWorkspace {
 // Computes acceleration, density_rate, energy_rate and signal_speed for the owned particles from
 // the cached state of owned and ghost particles. Reads: position, velocity, mass, density,
 // pressure, sound_speed, hugoniot_slope, pressure_floor, smoothing_length, and with
-// reconstruct pressure_gradient and strain_rate.
+// reconstruct pressure_gradient and strain_rate. image_source (optional, thread_range.hpp): per
+// ghost the owned source of a periodic (translated) image, else -1; with it a pair across a
+// periodic face is evaluated once instead of once from each side, and counted once.
 PairStats compute_pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                             PairWorkspace& ws);
+                             PairWorkspace& ws, std::span<const std::int32_t> image_source = {});
 
 }  // namespace csph

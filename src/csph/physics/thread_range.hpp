@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <span>
 
 #include "csph/neighbors/neighbor_list.hpp"
 
@@ -17,9 +19,28 @@ struct ThreadRange {
   std::size_t lo = 0, end = 0, hi = 0;  // own block [lo, end), buffer covers [lo, hi)
 };
 
+// Periodic images computed once (performance.md section 8). image_source[g - n] is the owned
+// source s of ghost g when g is a translated image of s on this rank (a periodic image), else -1
+// (a mirror image, or no map given). A pair (i, g) with s > i is then evaluated once, here, and s
+// takes the mirrored terms as an owned partner would (a translation changes no vector or tensor);
+// the same pair seen from s, (s, image of i), is skipped (s > i there). Returns the index that
+// takes the mirrored terms: j itself (owned j, or a ghost without a map, or a self-image s == i:
+// no mirrored terms, as before), s, or kSkipPair.
+inline constexpr std::size_t kSkipPair = std::numeric_limits<std::size_t>::max();
+
+inline std::size_t pair_partner(std::span<const std::int32_t> image_source, std::size_t n,
+                                std::size_t i, std::size_t j) {
+  if (j < n || image_source.empty()) return j;
+  const std::int32_t s = image_source[j - n];
+  if (s < 0) return j;
+  const auto su = static_cast<std::size_t>(s);
+  return su > i ? su : su < i ? kSkipPair : j;
+}
+
 // The block schedule(static) without a chunk size gives thread t of nt (libgomp's split: the first
 // n % nt threads take one more), so per-thread partial sums group exactly as with `omp for`.
-inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, int t) {
+inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, int t,
+                                std::span<const std::int32_t> image_source = {}) {
   const auto T = static_cast<std::size_t>(nt), k = static_cast<std::size_t>(t);
   std::size_t q = n / T, r = n % T;
   if (k < r) ++q, r = 0;
@@ -29,9 +50,17 @@ inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, i
   tr.hi = tr.end;
   if (tr.lo < tr.end) {
     const auto* idx = nl.index.data();
-    for (std::int64_t e = nl.offsets[tr.lo]; e < nl.offsets[tr.end]; ++e) {
-      const auto j = static_cast<std::size_t>(idx[e]);
-      if (j < n) tr.hi = std::max(tr.hi, j + 1);
+    if (image_source.empty()) {
+      for (std::int64_t e = nl.offsets[tr.lo]; e < nl.offsets[tr.end]; ++e) {
+        const auto j = static_cast<std::size_t>(idx[e]);
+        if (j < n) tr.hi = std::max(tr.hi, j + 1);
+      }
+    } else {
+      for (std::size_t i = tr.lo; i < tr.end; ++i)
+        for (std::int64_t e = nl.offsets[i]; e < nl.offsets[i + 1]; ++e) {
+          const std::size_t w = pair_partner(image_source, n, i, static_cast<std::size_t>(idx[e]));
+          if (w < n) tr.hi = std::max(tr.hi, w + 1);
+        }
     }
   }
   return tr;

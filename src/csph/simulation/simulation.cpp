@@ -130,7 +130,7 @@ void Simulation::evaluate_rates() {
   if (pair_opt_.reconstruct || pair_opt_.correct || has_strength_) {
     {
       PhaseTimer::Scope s(timer_, ph_grad_);
-      compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_);
+      compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_, image_source_);
     }
     if (has_strength_) {  // dS/dt at the predicted state (E50)
       PhaseTimer::Scope s(timer_, ph_mat_);
@@ -143,7 +143,8 @@ void Simulation::evaluate_rates() {
                       F::spin.index});
   }
   PhaseTimer::Scope s(timer_, ph_pair_);
-  pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_).interacting_pairs;
+  pairs_total_ +=
+      compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_, image_source_).interacting_pairs;
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -228,6 +229,7 @@ void Simulation::build_list() {
   const double margin = 2.0 * (1.0 + cfg_.run.neighbor_skin) * hmax;
   std::vector<Vec3> xo(ps_[F::position].begin(), ps_[F::position].begin() + static_cast<long>(n));
   build_boundary_ghosts(cfg_.boundaries, xo, margin, halo_);
+  image_source_ = periodic_image_sources(halo_);  // periodic pairs once (performance.md 8)
   halo_.apply(ps_);
   const auto hh = ps_[F::smoothing_length];
   std::vector<double> radius(ps_.size());

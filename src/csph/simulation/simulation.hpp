@@ -82,6 +82,7 @@ class Simulation {
   ParticleStore ps_;
   NeighborList nl_;
   HaloPlan halo_;
+  std::vector<std::int32_t> image_source_;  // per ghost: source of a periodic image, else -1
   PairOptions pair_opt_;
   PairWorkspace pair_ws_;
   IntegratorOptions int_opt_;
