@@ -85,6 +85,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
     const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t, image_source);
     ws.range[static_cast<std::size_t>(t)] = tr;
     const std::size_t end = tr.end;
+    std::vector<std::int32_t> cand;  // a row's entries inside the support
     b.assign(kStride * (tr.hi - end), 0.0);
     const double zero[kStride] = {};
     for (std::size_t i = tr.lo; i < end; ++i) rows.store(i, zero);
@@ -93,16 +94,15 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
       const double hi = h[i], pi = p[i], Vi = m[i] / rho[i];
       double bi[kStride];
       rows.load(i, bi);
-      for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-        const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+      const std::size_t nk = interacting_entries(nl, i, x, h, cand);
+      for (std::size_t k = 0; k < nk; ++k) {
+        const auto j = static_cast<std::size_t>(cand[k]);
         // w: the index taking the mirrored terms (j, or the source of a periodic image).
         const std::size_t w = pair_partner(image_source, n, i, j);
         if (w == kSkipPair) continue;  // evaluated from the image's source
         const Vec3 d = x[j] - xi;
         const double r2 = norm2(d);
         const double hij = 0.5 * (hi + h[j]);
-        const double supp = kernels::kSupport * hij;
-        if (r2 >= supp * supp) continue;
         const double r = std::sqrt(r2);
         const Vec3 e = (1.0 / r) * d;
         const double gw = -Kernel::grad(r, hij);

@@ -145,6 +145,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
     const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t, image_source);
     ws.range[static_cast<std::size_t>(t)] = tr;
     const std::size_t end = tr.end;
+    std::vector<std::int32_t> cand;  // a row's entries inside the support
     b.assign(6 * (tr.hi - end), 0.0);
     for (std::size_t i = tr.lo; i < end; ++i) {
       a[i] = Vec3{};
@@ -165,16 +166,15 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
       if constexpr (Solid) Si = S[i], wi = sp[i];
       double bi[6];
       rows.load(i, bi);
-      for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
-        const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
+      const std::size_t nk = interacting_entries(nl, i, x, h, cand);
+      for (std::size_t k = 0; k < nk; ++k) {
+        const auto j = static_cast<std::size_t>(cand[k]);
         // w: the index taking the mirrored terms (j, or the source of a periodic image).
         const std::size_t w = pair_partner(image_source, n, i, j);
         if (w == kSkipPair) continue;  // evaluated from the image's source
         const Vec3 d = x[j] - xi;
         const double r2 = norm2(d);
         const double hij = 0.5 * (hi + h[j]);
-        const double supp = kernels::kSupport * hij;
-        if (r2 >= supp * supp) continue;
         ++npairs;
         const double r = std::sqrt(r2);
         const Vec3 e = (1.0 / r) * d;

@@ -10,7 +10,10 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <vector>
 
+#include "csph/core/vec3.hpp"
+#include "csph/kernels/kernels.hpp"
 #include "csph/neighbors/neighbor_list.hpp"
 
 namespace csph {
@@ -64,6 +67,31 @@ inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, i
     }
   }
   return tr;
+}
+
+// The entries of row i inside the kernel support (r^2 < (kSupport h_ij)^2, h_ij = (h_i + h_j)/2),
+// in list order, into out (resized as needed); returns their count. Branch-free: with the skin,
+// about half the entries of a row lie outside the support, a branch the predictor cannot learn.
+// A pass then evaluates exactly the pairs, in the order, of the test inside its loop.
+inline std::size_t interacting_entries(const NeighborList& nl, std::size_t i,
+                                       std::span<const Vec3> x, std::span<const double> h,
+                                       std::vector<std::int32_t>& out) {
+  const auto k0 = static_cast<std::size_t>(nl.offsets[i]);
+  const auto k1 = static_cast<std::size_t>(nl.offsets[i + 1]);
+  if (out.size() < k1 - k0) out.resize(k1 - k0);
+  const Vec3 xi = x[i];
+  const double hi = h[i];
+  std::int32_t* o = out.data();
+  std::size_t c = 0;
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::int32_t j = nl.index[k];
+    const auto ju = static_cast<std::size_t>(j);
+    const double r2 = norm2(x[ju] - xi);
+    const double supp = kernels::kSupport * (0.5 * (hi + h[ju]));
+    o[c] = j;
+    c += r2 < supp * supp ? 1 : 0;
+  }
+  return c;
 }
 
 }  // namespace csph
