@@ -51,7 +51,8 @@ inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, i
   tr.lo = q * k + r;
   tr.end = tr.lo + q;
   tr.hi = tr.end;
-  if (tr.lo < tr.end) {
+  // The last block (all of them at 1 thread) writes no partner beyond n = its end: no scan.
+  if (tr.lo < tr.end && tr.end < n) {
     const auto* idx = nl.index.data();
     if (image_source.empty()) {
       for (std::int64_t e = nl.offsets[tr.lo]; e < nl.offsets[tr.end]; ++e) {
