@@ -4,6 +4,7 @@
 // other's image. Both must give the same rates up to round-off (the solvers are symmetric in
 // exact arithmetic), the same gradients, and the once-evaluation must count fewer pairs.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <random>
@@ -88,13 +89,16 @@ std::vector<double> flat(std::span<const T> v, std::size_t n) {
 
 }  // namespace
 
-TEST(PeriodicPairs, OnceEqualsTwiceForGradientsAndRates) {
+// 1 thread, and 3 threads (partners in the slabs of later blocks, thread_range with the map).
+static void check_once_equals_twice(int threads) {
+  SCOPED_TRACE(threads);
+  omp_set_num_threads(threads);
   PeriodicCloud s;
   make_setup(s);
   ParticleStore& ps = s.ps;
   const std::size_t n = ps.n_owned();
-  ASSERT_GT(s.n_periodic, 300u);
-  ASSERT_GT(s.n_mirror, 100u);
+  EXPECT_GT(s.n_periodic, 300u);
+  EXPECT_GT(s.n_mirror, 100u);
   PairWorkspace ws;
 
   auto grads = [&](bool once) {
@@ -151,6 +155,13 @@ TEST(PeriodicPairs, OnceEqualsTwiceForGradientsAndRates) {
   }
   EXPECT_LT(std::abs(P.x), 1e-13 * Ps);
   EXPECT_LT(std::abs(P.y), 1e-13 * Ps);
+}
+
+TEST(PeriodicPairs, OnceEqualsTwiceForGradientsAndRates) {
+  const int nt = omp_get_max_threads();
+  check_once_equals_twice(1);
+  check_once_equals_twice(3);
+  omp_set_num_threads(nt);
 }
 
 TEST(PeriodicPairs, MapHasOneEntryPerGhost) {
