@@ -39,8 +39,8 @@ template <bool Correct>
     bool mean_continuity, double* bi, const PartnerRow* pj) {
   using contact::tangential;
   // Tangential jump a linear velocity field gives over the pair: r (D_mean.e + w_mean x e). A
-  // ghost carries the transformed spin (det(R) R w), so the pair (i, j') across a periodic face
-  // is the exact image of (j, i') and momentum is conserved.
+  // ghost carries the transformed spin (det(R) R w); a pair across a periodic face is evaluated
+  // once and writes both owned sides (thread_range.hpp, pair_partner).
   const Vec3 w = 0.5 * (wi + wj);
   const Vec3 De = 0.5 * (Dei + Dej);
   const Vec3 wxe{w.y * e.z - w.z * e.y, w.z * e.x - w.x * e.z, w.x * e.y - w.y * e.x};
