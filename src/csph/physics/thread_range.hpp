@@ -8,7 +8,12 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
 
+#include "csph/core/vec3.hpp"
+#include "csph/kernels/kernels.hpp"
 #include "csph/neighbors/neighbor_list.hpp"
 
 namespace csph {
@@ -17,9 +22,28 @@ struct ThreadRange {
   std::size_t lo = 0, end = 0, hi = 0;  // own block [lo, end), buffer covers [lo, hi)
 };
 
+// Periodic images computed once (performance.md section 8). image_source[g - n] is the owned
+// source s of ghost g when g is a translated image of s on this rank (a periodic image), else -1
+// (a mirror image, or no map given). A pair (i, g) with s > i is then evaluated once, here, and s
+// takes the mirrored terms as an owned partner would (a translation changes no vector or tensor);
+// the same pair seen from s, (s, image of i), is skipped (s > i there). Returns the index that
+// takes the mirrored terms: j itself (owned j, or a ghost without a map, or a self-image s == i:
+// no mirrored terms, as before), s, or kSkipPair.
+inline constexpr std::size_t kSkipPair = std::numeric_limits<std::size_t>::max();
+
+inline std::size_t pair_partner(std::span<const std::int32_t> image_source, std::size_t n,
+                                std::size_t i, std::size_t j) {
+  if (j < n || image_source.empty()) return j;
+  const std::int32_t s = image_source[j - n];
+  if (s < 0) return j;
+  const auto su = static_cast<std::size_t>(s);
+  return su > i ? su : su < i ? kSkipPair : j;
+}
+
 // The block schedule(static) without a chunk size gives thread t of nt (libgomp's split: the first
 // n % nt threads take one more), so per-thread partial sums group exactly as with `omp for`.
-inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, int t) {
+inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, int t,
+                                std::span<const std::int32_t> image_source = {}) {
   const auto T = static_cast<std::size_t>(nt), k = static_cast<std::size_t>(t);
   std::size_t q = n / T, r = n % T;
   if (k < r) ++q, r = 0;
@@ -27,14 +51,48 @@ inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, i
   tr.lo = q * k + r;
   tr.end = tr.lo + q;
   tr.hi = tr.end;
-  if (tr.lo < tr.end) {
+  // The last block (all of them at 1 thread) writes no partner beyond n = its end: no scan.
+  if (tr.lo < tr.end && tr.end < n) {
     const auto* idx = nl.index.data();
-    for (std::int64_t e = nl.offsets[tr.lo]; e < nl.offsets[tr.end]; ++e) {
-      const auto j = static_cast<std::size_t>(idx[e]);
-      if (j < n) tr.hi = std::max(tr.hi, j + 1);
+    if (image_source.empty()) {
+      for (std::int64_t e = nl.offsets[tr.lo]; e < nl.offsets[tr.end]; ++e) {
+        const auto j = static_cast<std::size_t>(idx[e]);
+        if (j < n) tr.hi = std::max(tr.hi, j + 1);
+      }
+    } else {
+      for (std::size_t i = tr.lo; i < tr.end; ++i)
+        for (std::int64_t e = nl.offsets[i]; e < nl.offsets[i + 1]; ++e) {
+          const std::size_t w = pair_partner(image_source, n, i, static_cast<std::size_t>(idx[e]));
+          if (w < n) tr.hi = std::max(tr.hi, w + 1);
+        }
     }
   }
   return tr;
+}
+
+// The entries of row i inside the kernel support (r^2 < (kSupport h_ij)^2, h_ij = (h_i + h_j)/2),
+// in list order, into out (resized as needed); returns their count. Branch-free: with the skin,
+// about half the entries of a row lie outside the support, a branch the predictor cannot learn.
+// A pass then evaluates exactly the pairs, in the order, of the test inside its loop.
+inline std::size_t interacting_entries(const NeighborList& nl, std::size_t i,
+                                       std::span<const Vec3> x, std::span<const double> h,
+                                       std::vector<std::int32_t>& out) {
+  const auto k0 = static_cast<std::size_t>(nl.offsets[i]);
+  const auto k1 = static_cast<std::size_t>(nl.offsets[i + 1]);
+  if (out.size() < k1 - k0) out.resize(k1 - k0);
+  const Vec3 xi = x[i];
+  const double hi = h[i];
+  std::int32_t* o = out.data();
+  std::size_t c = 0;
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::int32_t j = nl.index[k];
+    const auto ju = static_cast<std::size_t>(j);
+    const double r2 = norm2(x[ju] - xi);
+    const double supp = kernels::kSupport * (0.5 * (hi + h[ju]));
+    o[c] = j;
+    c += r2 < supp * supp ? 1 : 0;
+  }
+  return c;
 }
 
 }  // namespace csph
