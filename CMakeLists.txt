@@ -11,11 +11,17 @@ endif()
 
 option(CSPH_SANITIZE "Build with ASan+UBSan" OFF)
 option(CSPH_NATIVE "Tune for the build machine (-march=native)" OFF)
+# Bounds-checked std::span/vector indexing (libstdc++ assertions), on in Debug builds: a read of a
+# column without ghost rows (a non-halo field) at a ghost index aborts (architecture.md, storage).
+option(CSPH_CHECKED "Bounds-checked indexing (_GLIBCXX_ASSERTIONS)" OFF)
 
 add_compile_options(-Wall -Wextra -Werror)
 if(CSPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(CSPH_CHECKED OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
 endif()
 if(CSPH_NATIVE)
   add_compile_options(-march=native)

@@ -58,7 +58,7 @@ ParticleStore make_store(std::size_t n, std::size_t ghosts = 0) {
     if (!ps.enabled(k)) continue;
     const FieldType t = kFieldTable[k].type;
     const int nc = components(t);
-    for (std::size_t i = 0; i < ps.size(); ++i) {
+    for (std::size_t i = 0; i < ps.rows(k); ++i) {  // ghost rows only in halo columns
       if (t == FieldType::i64)
         static_cast<std::int64_t*>(ps.data(k))[i] = 1'000'000'000'000 + 7 * std::int64_t(i);
       else if (t == FieldType::i32)

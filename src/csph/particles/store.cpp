@@ -89,7 +89,7 @@ ParticleStore::ParticleStore() : enabled_(kFieldCount, false) {
 void ParticleStore::enable(int field) {
   if (enabled_[field]) return;
   enabled_[field] = true;
-  std::visit([&](auto& v) { v.assign(n_total_, {}); }, cols_[field]);
+  std::visit([&](auto& v) { v.assign(rows(field), {}); }, cols_[field]);
 }
 
 void ParticleStore::resize_owned(std::size_t n) {
@@ -101,8 +101,9 @@ void ParticleStore::resize_owned(std::size_t n) {
 
 void ParticleStore::resize_ghosts(std::size_t n_ghost) {
   n_total_ = n_owned_ + n_ghost;
+  // Only halo columns have ghost rows; the others stay at the owned count (performance.md 3.0).
   for (int k = 0; k < kFieldCount; ++k)
-    if (enabled_[k])
+    if (enabled_[k] && kFieldTable[k].halo)
       std::visit(
           [&](auto& v) {
             v.resize(n_owned_);
@@ -189,6 +190,7 @@ void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
 #pragma omp parallel
   for (const int k : fields) {
     if (!enabled_[k]) continue;
+    CSPH_ASSERT(kFieldTable[k].halo);  // a non-halo column has no ghost rows
     const Mapping map = kFieldTable[k].map;
     std::visit(
         [&](auto& v) {

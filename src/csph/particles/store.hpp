@@ -1,8 +1,10 @@
 #pragma once
 // SoA particle storage driven by the field table (fields.hpp). Owned particles come first,
 // ghosts (mirror images, periodic images, MPI halo) after them: [0, n_owned) then
-// [n_owned, size()). Generic operations (resize, permute, erase, ghost copy, byte packing) loop
-// over the table, so a new field needs no code here.
+// [n_owned, size()). Only halo columns (FieldSpec::halo) have ghost rows: the span of any other
+// column has n_owned() elements, so code must not read a non-halo field at a ghost index. Generic
+// operations (resize, permute, erase, ghost copy, byte packing) loop over the table, so a new field
+// needs no code here.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -56,17 +58,20 @@ class ParticleStore {
   // Replace the ghost section by n_ghost default elements.
   void resize_ghosts(std::size_t n_ghost);
 
+  // Rows a column holds: size() for a halo field, n_owned() for any other.
+  std::size_t rows(int field) const { return kFieldTable[field].halo ? n_total_ : n_owned_; }
+
   template <class T>
   std::span<T> operator[](FieldRef<T> f) {
     CSPH_ASSERT(enabled_[f.index]);
     auto& v = std::get<std::vector<T>>(cols_[f.index]);
-    return {v.data(), n_total_};
+    return {v.data(), rows(f.index)};
   }
   template <class T>
   std::span<const T> operator[](FieldRef<T> f) const {
     CSPH_ASSERT(enabled_[f.index]);
     const auto& v = std::get<std::vector<T>>(cols_[f.index]);
-    return {v.data(), n_total_};
+    return {v.data(), rows(f.index)};
   }
 
   // Raw access for I/O: pointer to the first element, element type from the table.
@@ -83,7 +88,8 @@ class ParticleStore {
   void fill_ghosts(std::span<const std::int32_t> source, std::span<const GhostTransform> transform,
                    std::span<const std::int32_t> transform_index, std::span<const int> fields);
 
-  // Bytes per particle over all enabled fields (memory report).
+  // Bytes per particle slot over all enabled fields (memory report; a ghost slot holds only the
+  // halo ones).
   std::size_t bytes_per_particle() const;
   std::size_t capacity_bytes() const;
 
