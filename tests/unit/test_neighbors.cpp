@@ -105,6 +105,7 @@ TEST(NeighborList, PeriodicGhostsGiveEveryMinimumImagePair) {
 
 TEST(Ghosts, MirrorImagesReflectPositionAndVelocity) {
   ParticleStore ps;
+  ps.enable(F::spin.index);  // on demand (strength runs)
   ps.resize_owned(2);
   ps[F::position][0] = {0.01, 0.5, 0.5};
   ps[F::position][1] = {0.5, 0.5, 0.5};
@@ -131,6 +132,7 @@ TEST(Ghosts, MirrorImagesReflectPositionAndVelocity) {
 
 TEST(Ghosts, PeriodicImagesCopyTheSpin) {
   ParticleStore ps;
+  ps.enable(F::spin.index);
   ps.resize_owned(1);
   ps[F::position][0] = {0.01, 0.5, 0.5};
   ps[F::spin][0] = {4.0, 5.0, 6.0};

@@ -25,7 +25,7 @@ std::vector<int> Material::required_fields() const {
   if (p_cav_ > 0) f.push_back(F::tensile_failed.index);
   if (strength_) {
     for (int k : {F::deviatoric_stress.index, F::deviatoric_stress_rate.index, F::stress_half.index,
-                  F::equivalent_stress.index, F::plastic_strain.index})
+                  F::equivalent_stress.index, F::plastic_strain.index, F::spin.index})
       f.push_back(k);
     for (int k : strength_->extra_fields()) f.push_back(k);
   }

@@ -80,7 +80,7 @@ inline constexpr FieldSpec table[] = {
   {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, plain, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
   {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, plain, "corrected SPH gradient of p (reconstruction)"},
   {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, plain, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
-  {"spin",                "1/us",   vec3, scratch, always,    true,  false, axial, "axial vector of skew(grad v) (Jaumann rate)"},
+  {"spin",                "1/us",   vec3, scratch, on_demand, true,  false, axial, "axial vector of skew(grad v) (Jaumann rate; strength models only)"},
   {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, plain, "largest pair signal speed, for the time-step vote"},
   {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, plain, "v at the half step (integrator)"},
   {"density_half",        "g/cm^3", f64,  scratch, always,    false, false, plain, "rho at the half step (integrator)"},

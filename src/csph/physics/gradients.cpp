@@ -63,7 +63,11 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
   const int nt = omp_get_max_threads();
   auto gp = ps[F::pressure_gradient];
   auto sr = ps[F::strain_rate];
-  auto sp = ps[F::spin];
+  // K's third row (K[6..8]) accumulates in spin; a run without strength has no spin column
+  // (Presence::on_demand) and uses the acceleration column of the owned rows instead, which the
+  // pair loop overwrites next (gradients.hpp).
+  const bool with_spin = ps.enabled(F::spin);
+  auto sp = with_spin ? ps[F::spin] : ps[F::acceleration].first(n);
   auto kc = ps[F::kernel_correction];
   const SumRows rows{kc, sr, gp, sp};
   // The columns as plain doubles (as in analysis/probes.cpp) for the mirrored terms of own rows.
@@ -166,7 +170,8 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws) {
              0.5 * (L[0][1] + L[1][0]),
              0.5 * (L[1][2] + L[2][1]),
              0.5 * (L[2][0] + L[0][2])};
-    sp[i] = {0.5 * (L[2][1] - L[1][2]), 0.5 * (L[0][2] - L[2][0]), 0.5 * (L[1][0] - L[0][1])};
+    if (with_spin)
+      sp[i] = {0.5 * (L[2][1] - L[1][2]), 0.5 * (L[0][2] - L[2][0]), 0.5 * (L[1][0] - L[0][1])};
   }
 }
 

@@ -6,8 +6,10 @@
 //   grad p_i = M_i^-1 sum_j V_j (p_j - p_i) |W'| e             (exact for linear fields)
 //   L_i   = [sum_j V_j (v_j - v_i) (x) |W'| e] M_i^-1         (L_ab = d v_a / d x_b)
 // with V_j = m_j / rho_j and gW at h_ij = (h_i + h_j)/2. Where M is ill-conditioned (free
-// surfaces, isolated particles) the uncorrected sums are used. Writes pressure_gradient,
-// strain_rate = sym(L) and spin (axial vector of skew(L)).
+// surfaces, isolated particles) the uncorrected sums are used. Writes kernel_correction,
+// pressure_gradient, strain_rate = sym(L) and, where the store has it (strength runs), spin (axial
+// vector of skew(L)). Without a spin column the owned rows of acceleration serve as scratch and
+// are left holding garbage: compute_pair_rates, which follows, overwrites them.
 #include "csph/neighbors/neighbor_list.hpp"
 #include "csph/physics/pair_loop.hpp"
 
