@@ -121,6 +121,9 @@ const void* ParticleStore::data(int field) const {
 
 void ParticleStore::permute_owned(std::span<const std::int32_t> perm) {
   CSPH_REQUIRE(perm.size() == n_owned_, "permutation size must equal the owned count");
+  // Scratch for one 8-byte component per particle, freed on return: a rebuild temporary like the
+  // sort keys, not resident between rebuilds (performance.md 3.0).
+  std::vector<std::uint64_t> scratch(n_owned_);
   for (int k = 0; k < kFieldCount; ++k) {
     if (!enabled_[k]) continue;
     // Gather through a scratch copy of the owned part and write back in place: the column keeps
@@ -133,9 +136,7 @@ void ParticleStore::permute_owned(std::span<const std::int32_t> perm) {
           using U = std::conditional_t<sizeof(T) % 8 == 0, std::uint64_t, std::uint32_t>;
           static_assert(sizeof(T) % sizeof(U) == 0);
           constexpr std::size_t K = sizeof(T) / sizeof(U);
-          const std::size_t bytes = n_owned_ * sizeof(U);
-          if (scratch_.size() < bytes) scratch_.resize(bytes);
-          U* tmp = reinterpret_cast<U*>(scratch_.data());
+          U* tmp = reinterpret_cast<U*>(scratch.data());
           auto* w = reinterpret_cast<std::byte*>(v.data());
           for (std::size_t c = 0; c < K; ++c) {
             for (std::size_t i = 0; i < n_owned_; ++i)

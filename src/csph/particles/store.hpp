@@ -97,7 +97,6 @@ class ParticleStore {
   std::vector<Column> cols_;
   std::vector<bool> enabled_;
   std::size_t n_owned_ = 0, n_total_ = 0;
-  std::vector<std::byte> scratch_;  // reused by permute_owned (operator new alignment suffices)
 };
 
 }  // namespace csph

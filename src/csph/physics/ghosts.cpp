@@ -53,6 +53,9 @@ void build_boundary_ghosts(std::span<const BoundarySpec> bounds, std::span<const
       ts = {GhostTransform::reflection(b.normal, b.offset)};
     }
     const std::size_t n_before = all.size();
+    // One composite transform per (transform of the image, new map), not one per ghost: a plan
+    // holds a few dozen transforms instead of 104 B per ghost (performance.md 3.0).
+    std::vector<std::int32_t> made(plan.transforms.size() * ts.size(), -1);
     for (std::size_t k = 0; k < n_before; ++k) {
       const Img im = all[k];
       bool make[2] = {false, false};
@@ -66,9 +69,11 @@ void build_boundary_ghosts(std::span<const BoundarySpec> bounds, std::span<const
       }
       for (std::size_t t = 0; t < ts.size(); ++t) {
         if (!make[t]) continue;
-        const GhostTransform comp = plan.transforms[im.tr].then(ts[t]);
-        plan.transforms.push_back(comp);
-        const auto ti = static_cast<std::int32_t>(plan.transforms.size() - 1);
+        std::int32_t& ti = made[static_cast<std::size_t>(im.tr) * ts.size() + t];
+        if (ti < 0) {
+          plan.transforms.push_back(plan.transforms[im.tr].then(ts[t]));
+          ti = static_cast<std::int32_t>(plan.transforms.size() - 1);
+        }
         all.push_back({im.src, ti, ts[t].apply_point(im.x)});
       }
     }
