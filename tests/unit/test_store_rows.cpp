@@ -117,3 +117,19 @@ TEST(StoreRows, SpinIsOnDemandAndTheGradientsDoNotNeedIt) {
   EXPECT_TRUE(same_bits<double>(a[F::energy_rate], b[F::energy_rate], n));
   EXPECT_TRUE(same_bits<double>(a[F::density_rate], b[F::density_rate], n));
 }
+
+#ifdef _GLIBCXX_ASSERTIONS
+// In a checked build (CSPH_CHECKED=ON or Debug) the row rule is enforced: a non-halo column read
+// at a ghost index aborts.
+TEST(StoreRowsDeathTest, NonHaloReadAtAGhostIndexAborts) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");  // OpenMP threads exist
+  ParticleStore ps;
+  HaloPlan plan;
+  NeighborList nl;
+  periodic_state(ps, plan, nl, 200);
+  ASSERT_GT(ps.n_ghost(), 0u);
+  const std::size_t g = ps.n_owned();  // the first ghost
+  EXPECT_EQ(ps[F::density][g], ps[F::density][static_cast<std::size_t>(plan.source[0])]);
+  EXPECT_DEATH((void)ps[F::acceleration][g], "");
+}
+#endif
