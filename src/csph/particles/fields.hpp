@@ -24,6 +24,10 @@ enum class Role : std::uint8_t { evolved, rate, derived, scratch, list };
 // Which particles carry the field: all of them, or only those whose material asks for it.
 enum class Presence : std::uint8_t { always, on_demand };
 
+// halo: the field is read at neighbour (possibly ghost) indices by the gradients or the pair loop,
+// so ghosts carry it; only halo columns have ghost rows (store.hpp). id and specific_energy are
+// not read there (the EOS runs on owned particles; ghosts copy pressure and sound speed).
+
 // How a vec3 field maps onto a ghost under its rigid transform x' = R x + t (GhostTransform):
 // plain v' = R v (velocities, gradients), point x' = R x + t (position), axial w' = det(R) R w
 // (the spin, axial vector of skew grad v: a mirror flips it). Tensors map as R S R^T, scalars
@@ -51,13 +55,13 @@ using enum Mapping;
 // clang-format off
 inline constexpr FieldSpec table[] = {
   // name                 unit      type  role     presence   halo   output map    description
-  {"id",                  "1",      i64,  evolved, always,    true,  true,  plain, "global particle id, unique for the run"},
+  {"id",                  "1",      i64,  evolved, always,    false, true,  plain, "global particle id, unique for the run"},
   {"material",            "1",      i32,  evolved, always,    true,  true,  plain, "material index into /materials"},
   {"position",            "mm",     vec3, evolved, always,    true,  true,  point, "particle position"},
   {"velocity",            "km/s",   vec3, evolved, always,    true,  true,  plain, "velocity"},
   {"mass",                "mg",     f64,  evolved, always,    true,  true,  plain, "particle mass"},
   {"density",             "g/cm^3", f64,  evolved, always,    true,  true,  plain, "mass density"},
-  {"specific_energy",     "MJ/kg",  f64,  evolved, always,    true,  true,  plain, "specific internal energy"},
+  {"specific_energy",     "MJ/kg",  f64,  evolved, always,    false, true,  plain, "specific internal energy"},
   {"pressure",            "GPa",    f64,  derived, always,    true,  true,  plain, "pressure (positive in compression)"},
   {"sound_speed",         "km/s",   f64,  derived, always,    true,  true,  plain, "Eulerian sound speed used by the contact solver"},
   {"hugoniot_slope",      "1",      f64,  derived, always,    true,  false, plain, "slope s of Us = c + s up used by the Dukowicz solver"},
