@@ -18,7 +18,7 @@ echo "== ctest (unit, mpi, verification; not long, not known_failure)"
 (cd build && ctest --output-on-failure -j2 -LE "long|known_failure" --timeout 600)
 
 echo "== sanitizer build (ASan+UBSan) of the unit tests"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPH_SANITIZE=ON >/dev/null
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPH_SANITIZE=ON -DCSPH_CHECKED=ON >/dev/null
 cmake --build build-asan -j"$(nproc)" --target csph_unit_tests
 (cd build-asan && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j2 -L unit --timeout 600)
 echo "test.sh: all passed in $(( $(date +%s) - start )) s"

@@ -112,17 +112,31 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
   std::span<const Vec3> sp;
   if constexpr (Solid) S = ps[F::deviatoric_stress], sp = ps[F::spin];
 
-  // The per-particle constants of the pair formulas, owned and ghosts.
-  std::vector<PairSideConst>& sc = ws.side;
-  sc.resize(ps.size());
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < ps.size(); ++k) {
-    PairSideConst& q = sc[k];
+  // The per-particle constants of the pair formulas. Solid runs keep them for owned and ghost
+  // particles (48 B a slot); fluid runs compute a partner's on the fly, so that the fluid loop
+  // stays within its memory budget (performance.md section 3.0): the same values either way.
+  const auto make_side = [&](std::size_t k) {
+    PairSideConst q;
     q.c3 = c[k] / 3.0;
     q.duk = contact::dukowicz_side(rho[k], c[k], s[k]);
     q.g = Solid ? gmat[mat[k]] : 0.0;
     q.zs = Solid ? std::sqrt(q.g * rho[k]) : 0.0;
+    return q;
+  };
+  std::vector<PairSideConst>& sc = ws.side;
+  if constexpr (Solid) {
+    sc.resize(ps.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < ps.size(); ++k) sc[k] = make_side(k);
+  } else {
+    std::vector<PairSideConst>().swap(sc);
   }
+  const auto side = [&](std::size_t k) {
+    if constexpr (Solid)
+      return sc[k];
+    else
+      return make_side(k);
+  };
 
   const int nt = omp_get_max_threads();
   auto a = ps[F::acceleration];
@@ -156,7 +170,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
       const Vec3 xi = x[i], vi = v[i];
       const double rhoi = rho[i], hi = h[i], mi = m[i], pi = p[i], ci = c[i], si = s[i];
       const double pfi = pf[i];
-      const PairSideConst qi = sc[i];
+      const PairSideConst qi = side(i);
       Vec3 gpi{};
       SymTensor3 sri{}, kci{}, Si{};
       Vec3 wi{};
@@ -182,7 +196,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         const Vec3 vj = v[j];
         const double ul = dot(vi, e), ur = dot(vj, e);
         const double pj = p[j], rhoj = rho[j];
-        const PairSideConst& qj = sc[j];
+        const PairSideConst qj = side(j);
         double pl = pi, pr = pj, ulr = ul, urr = ur;
         [[maybe_unused]] bool solid = false;
         [[maybe_unused]] Vec3 Sei, Sej, Dei, Dej;
