@@ -169,5 +169,46 @@ TEST(PeriodicPairs, MapHasOneEntryPerGhost) {
   make_setup(s);
   PairWorkspace ws;
   std::vector<std::int32_t> short_map(s.image_source.begin(), s.image_source.end() - 1);
-  EXPECT_THROW(compute_pair_rates(s.ps, s.nl, PairOptions{}, ws, short_map), std::exception);
+  EXPECT_THROW(
+      compute_pair_rates(s.ps, s.nl, PairOptions{}, ws, std::span<const std::int32_t>(short_map)),
+      std::exception);
+}
+
+// The index band: a periodic pair whose owners lie further apart than it is evaluated from both
+// sides, as without a map (band 0: bitwise the result without a map), and with the list's band
+// no thread writes a partner beyond its block plus the band (its slab buffer stays thin).
+TEST(PeriodicPairs, BandKeepsFarPairsTwiceAndTheSlabThin) {
+  const int nt = omp_get_max_threads();
+  omp_set_num_threads(3);
+  PeriodicCloud s;
+  make_setup(s);
+  const std::size_t n = s.ps.n_owned();
+  PairOptions opt;
+  opt.shear_modulus = {27.6, 47.7, 0.0};
+  PairWorkspace ws;
+  auto rates = [&](const ImageMap& im, std::int64_t& pairs) {
+    pairs = compute_pair_rates(s.ps, s.nl, opt, ws, im).interacting_pairs;
+    std::vector<double> out = flat(std::span<const Vec3>(s.ps[F::acceleration]), n);
+    for (auto f : {F::density_rate, F::energy_rate})
+      out.insert(out.end(), s.ps[f].begin(), s.ps[f].begin() + static_cast<long>(n));
+    return out;
+  };
+  std::int64_t p_none = 0, p_zero = 0, p_half = 0, p_all = 0;
+  const auto r_none = rates(ImageMap{}, p_none);
+  const auto r_zero = rates(ImageMap{s.image_source, 0}, p_zero);
+  EXPECT_EQ(p_zero, p_none);
+  EXPECT_EQ(r_zero, r_none);  // bitwise
+  rates(ImageMap{s.image_source, n / 2}, p_half);
+  rates(ImageMap{s.image_source}, p_all);
+  EXPECT_LT(p_half, p_none);
+  EXPECT_GT(p_half, p_all);
+
+  const std::size_t band = list_band(s.nl, n);
+  EXPECT_GT(band, 0u);
+  EXPECT_LT(band, n);
+  for (int t = 0; t < 3; ++t) {
+    const ThreadRange tr = thread_range(s.nl, n, 3, t, ImageMap{s.image_source, band});
+    EXPECT_LE(tr.hi, tr.end + band);
+  }
+  omp_set_num_threads(nt);
 }

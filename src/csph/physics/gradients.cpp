@@ -53,7 +53,7 @@ struct SumRows {
 
 template <class Kernel>
 void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
-               std::span<const std::int32_t> image_source) {
+               const ImageMap& image_source) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
   const auto v = ps[F::velocity];
@@ -182,7 +182,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
 }  // namespace
 
 void compute_gradients(ParticleStore& ps, const NeighborList& nl, kernels::KernelKind kernel,
-                       PairWorkspace& ws, std::span<const std::int32_t> image_source) {
+                       PairWorkspace& ws, const ImageMap& image_source) {
   CSPH_REQUIRE(image_source.empty() || image_source.size() == ps.n_ghost(),
                "image_source: one entry per ghost");
   if (kernel == kernels::KernelKind::cubic_spline)

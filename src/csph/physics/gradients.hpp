@@ -20,6 +20,6 @@
 namespace csph {
 
 void compute_gradients(ParticleStore& ps, const NeighborList& nl, kernels::KernelKind kernel,
-                       PairWorkspace& ws, std::span<const std::int32_t> image_source = {});
+                       PairWorkspace& ws, const ImageMap& image_source = {});
 
 }  // namespace csph

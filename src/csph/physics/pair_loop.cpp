@@ -91,7 +91,7 @@ struct RateRows {
 
 template <class Kernel, bool Reconstruct, bool Correct, bool Solid, class Solver>
 PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                     PairWorkspace& ws, std::span<const std::int32_t> image_source, Solver solve) {
+                     PairWorkspace& ws, const ImageMap& image_source, Solver solve) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
   const auto v = ps[F::velocity];
@@ -320,7 +320,7 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
 
 template <class Kernel, bool Reconstruct, bool Correct, bool Solid>
 PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                      PairWorkspace& ws, std::span<const std::int32_t> img) {
+                      PairWorkspace& ws, const ImageMap& img) {
   if (opt.solver == contact::SolverKind::acoustic)
     return pair_rates<Kernel, Reconstruct, Correct, Solid>(
         ps, nl, opt, ws, img,
@@ -337,7 +337,7 @@ PairStats with_solver(ParticleStore& ps, const NeighborList& nl, const PairOptio
 // Solids take their own instantiation: a run without strength runs the fluid loop unchanged.
 template <class Kernel, bool Reconstruct, bool Correct>
 PairStats with_solid(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                     PairWorkspace& ws, std::span<const std::int32_t> img) {
+                     PairWorkspace& ws, const ImageMap& img) {
   const bool any = ps.enabled(F::deviatoric_stress) &&
                    std::any_of(opt.shear_modulus.begin(), opt.shear_modulus.end(),
                                [](double g) { return g > 0; });
@@ -347,7 +347,7 @@ PairStats with_solid(ParticleStore& ps, const NeighborList& nl, const PairOption
 
 template <class Kernel>
 PairStats with_kernel(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                      PairWorkspace& ws, std::span<const std::int32_t> img) {
+                      PairWorkspace& ws, const ImageMap& img) {
   if (opt.reconstruct && opt.correct) return with_solid<Kernel, true, true>(ps, nl, opt, ws, img);
   if (opt.reconstruct) return with_solid<Kernel, true, false>(ps, nl, opt, ws, img);
   if (opt.correct) return with_solid<Kernel, false, true>(ps, nl, opt, ws, img);
@@ -357,7 +357,7 @@ PairStats with_kernel(ParticleStore& ps, const NeighborList& nl, const PairOptio
 }  // namespace
 
 PairStats compute_pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                             PairWorkspace& ws, std::span<const std::int32_t> image_source) {
+                             PairWorkspace& ws, const ImageMap& image_source) {
   CSPH_REQUIRE(image_source.empty() || image_source.size() == ps.n_ghost(),
                "image_source: one entry per ghost");
   if (opt.kernel == kernels::KernelKind::cubic_spline)

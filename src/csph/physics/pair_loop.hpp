@@ -59,6 +59,6 @@ struct PairWorkspace {
 // ghost the owned source of a periodic (translated) image, else -1; with it a pair across a
 // periodic face is evaluated once instead of once from each side, and counted once.
 PairStats compute_pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOptions& opt,
-                             PairWorkspace& ws, std::span<const std::int32_t> image_source = {});
+                             PairWorkspace& ws, const ImageMap& image_source = {});
 
 }  // namespace csph

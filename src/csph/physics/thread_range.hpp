@@ -22,28 +22,57 @@ struct ThreadRange {
   std::size_t lo = 0, end = 0, hi = 0;  // own block [lo, end), buffer covers [lo, hi)
 };
 
-// Periodic images computed once (performance.md section 8). image_source[g - n] is the owned
-// source s of ghost g when g is a translated image of s on this rank (a periodic image), else -1
-// (a mirror image, or no map given). A pair (i, g) with s > i is then evaluated once, here, and s
-// takes the mirrored terms as an owned partner would (a translation changes no vector or tensor);
-// the same pair seen from s, (s, image of i), is skipped (s > i there). Returns the index that
-// takes the mirrored terms: j itself (owned j, or a ghost without a map, or a self-image s == i:
-// no mirrored terms, as before), s, or kSkipPair.
+// Periodic images computed once (performance.md section 8). source[g - n] is the owned source s
+// of ghost g when g is a translated image of s on this rank (a periodic image), else -1 (a mirror
+// image); an empty map computes every pair from both sides. A pair (i, g) with s > i is then
+// evaluated once, here, and s takes the mirrored terms as an owned partner would (a translation
+// changes no vector or tensor); the same pair seen from s, (s, image of i), is skipped (s > i
+// there). band: a pair whose owners lie further apart in index than the band of the list's owned
+// pairs (list_band) is still evaluated from both sides, so that a thread's partner writes stay in
+// its slab [end, hi) (else a periodic box sends thread 0's writes across the whole index range and
+// its slab buffer to most particles). The rule depends on i and s only, not on the thread count.
 inline constexpr std::size_t kSkipPair = std::numeric_limits<std::size_t>::max();
 
-inline std::size_t pair_partner(std::span<const std::int32_t> image_source, std::size_t n,
-                                std::size_t i, std::size_t j) {
+struct ImageMap {
+  std::span<const std::int32_t> source;
+  std::size_t band = std::numeric_limits<std::size_t>::max();
+  ImageMap() = default;
+  ImageMap(std::span<const std::int32_t> src,  // NOLINT: a plain span is a map without a band
+           std::size_t b = std::numeric_limits<std::size_t>::max())
+      : source(src), band(b) {}
+  bool empty() const { return source.empty(); }
+  std::size_t size() const { return source.size(); }
+};
+
+// Returns the index that takes the mirrored terms: j itself (owned j, a ghost without a map, a
+// self-image s == i, or owners further apart than the band: no mirrored terms, as before), s, or
+// kSkipPair.
+inline std::size_t pair_partner(const ImageMap& image_source, std::size_t n, std::size_t i,
+                                std::size_t j) {
   if (j < n || image_source.empty()) return j;
-  const std::int32_t s = image_source[j - n];
+  const std::int32_t s = image_source.source[j - n];
   if (s < 0) return j;
   const auto su = static_cast<std::size_t>(s);
-  return su > i ? su : su < i ? kSkipPair : j;
+  if (su == i || (su > i ? su - i : i - su) > image_source.band) return j;
+  return su > i ? su : kSkipPair;
+}
+
+// The largest j - i over the list's owned pairs (j < n): the index band of the half list.
+inline std::size_t list_band(const NeighborList& nl, std::size_t n) {
+  std::size_t band = 0;
+#pragma omp parallel for schedule(static) reduction(max : band)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int64_t e = nl.offsets[i]; e < nl.offsets[i + 1]; ++e) {
+      const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(e)]);
+      if (j < n && j > i) band = std::max(band, j - i);
+    }
+  return band;
 }
 
 // The block schedule(static) without a chunk size gives thread t of nt (libgomp's split: the first
 // n % nt threads take one more), so per-thread partial sums group exactly as with `omp for`.
 inline ThreadRange thread_range(const NeighborList& nl, std::size_t n, int nt, int t,
-                                std::span<const std::int32_t> image_source = {}) {
+                                const ImageMap& image_source = {}) {
   const auto T = static_cast<std::size_t>(nt), k = static_cast<std::size_t>(t);
   std::size_t q = n / T, r = n % T;
   if (k < r) ++q, r = 0;

@@ -144,7 +144,7 @@ void Simulation::evaluate_rates() {
   if (pair_opt_.reconstruct || pair_opt_.correct || has_strength_) {
     {
       PhaseTimer::Scope s(timer_, ph_grad_);
-      compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_, image_source_);
+      compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_, {image_source_, image_band_});
     }
     if (has_strength_) {  // dS/dt at the predicted state (E50)
       PhaseTimer::Scope s(timer_, ph_mat_);
@@ -157,8 +157,8 @@ void Simulation::evaluate_rates() {
                       F::spin.index});
   }
   PhaseTimer::Scope s(timer_, ph_pair_);
-  pairs_total_ +=
-      compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_, image_source_).interacting_pairs;
+  pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_, {image_source_, image_band_})
+                      .interacting_pairs;
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -249,6 +249,7 @@ void Simulation::build_list() {
   std::vector<double> radius(ps_.size());
   for (std::size_t i = 0; i < ps_.size(); ++i) radius[i] = (1.0 + cfg_.run.neighbor_skin) * hh[i];
   build_neighbor_list(ps_[F::position], radius, n, nl_);
+  image_band_ = list_band(nl_, n);  // periodic pairs once only within it (thread_range.hpp)
 }
 
 // After a restart: the list of the last rebuild, rebuilt from the stored build positions and

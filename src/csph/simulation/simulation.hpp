@@ -83,6 +83,7 @@ class Simulation {
   NeighborList nl_;
   HaloPlan halo_;
   std::vector<std::int32_t> image_source_;  // per ghost: source of a periodic image, else -1
+  std::size_t image_band_ = 0;              // index band of the owned pairs (thread_range.hpp)
   PairOptions pair_opt_;
   PairWorkspace pair_ws_;
   IntegratorOptions int_opt_;
