@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "csph/core/timer.hpp"
 #include "csph/io/deck.hpp"
 #include "csph/simulation/simulation.hpp"
@@ -145,34 +146,6 @@ double peak_rss_bytes() {
   return static_cast<double>(ru.ru_maxrss) * 1024.0;  // Linux: kilobytes
 }
 
-// FNV-1a over the bits of the owned state, in store order: equal hashes mean an optimisation
-// left the trajectory bitwise unchanged (for the same thread count).
-std::uint64_t state_hash(const csph::ParticleStore& ps) {
-  std::uint64_t hsh = 1469598103934665603ull;
-  auto mix = [&](const void* p, std::size_t bytes) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < bytes; ++k) hsh = (hsh ^ c[k]) * 1099511628211ull;
-  };
-  const auto x = ps[csph::F::position];
-  const auto v = ps[csph::F::velocity];
-  const auto rho = ps[csph::F::density];
-  const auto e = ps[csph::F::specific_energy];
-  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
-    mix(&x[i], sizeof(x[i]));
-    mix(&v[i], sizeof(v[i]));
-    mix(&rho[i], sizeof(rho[i]));
-    mix(&e[i], sizeof(e[i]));
-  }
-  return hsh;
-}
-
-double cpu_seconds() {  // user + system time of the process (all threads)
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-}
-
 double current_rss_bytes() {
   std::ifstream f("/proc/self/statm");
   long pages_total = 0, pages_rss = 0;
@@ -202,7 +175,7 @@ int run(const Args& a) {
   // The machine may be shared: keep each step's wall time (median and minimum are less
   // sensitive to other load than the mean) and the CPU time the process actually got.
   std::vector<double> step_wall;
-  const double cpu1 = cpu_seconds();
+  const double cpu1 = bench::cpu_seconds();
   const double t1 = csph::wall_seconds();
   for (long s = 0; s < a.steps; ++s) {
     const double ts = csph::wall_seconds();
@@ -210,7 +183,7 @@ int run(const Args& a) {
     step_wall.push_back(csph::wall_seconds() - ts);
   }
   const double wall = csph::wall_seconds() - t1;
-  const double cpu = cpu_seconds() - cpu1;
+  const double cpu = bench::cpu_seconds() - cpu1;
   std::vector<double> sorted = step_wall;
   std::sort(sorted.begin(), sorted.end());
   const double step_median = sorted[sorted.size() / 2], step_min = sorted.front();
@@ -236,7 +209,7 @@ int run(const Args& a) {
   fmt::print("simulated time: {:.6g} us (last dt {:.4g} us, limited by {})\n", sim.time(), sim.dt(),
              sim.last_vote().limiter);
   fmt::print("state hash (position, velocity, density, energy bits): {:016x}\n",
-             state_hash(sim.particles()));
+             bench::state_hash(sim.particles()));
   fmt::print("initialize (not in the rates below): {:.3f} s\n", t_init);
   fmt::print("wall time: {:.3f} s ({:.4f} s/step)\n", wall, wall / steps);
   fmt::print("step wall time: median {:.4f} s, min {:.4f} s, max {:.4f} s\n", step_median, step_min,

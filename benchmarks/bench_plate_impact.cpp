@@ -20,42 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "csph/core/timer.hpp"
 #include "csph/io/deck.hpp"
 #include "csph/simulation/simulation.hpp"
 
 namespace {
-
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-// FNV-1a over the bits of the owned state (position, velocity, density, energy, deviatoric
-// stress), in store order: equal hashes mean an optimisation left the trajectory bitwise unchanged.
-std::uint64_t state_hash(const csph::ParticleStore& ps) {
-  std::uint64_t hsh = 1469598103934665603ull;
-  auto mix = [&](const void* p, std::size_t bytes) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < bytes; ++k) hsh = (hsh ^ c[k]) * 1099511628211ull;
-  };
-  const auto x = ps[csph::F::position];
-  const auto v = ps[csph::F::velocity];
-  const auto rho = ps[csph::F::density];
-  const auto e = ps[csph::F::specific_energy];
-  std::span<const csph::SymTensor3> S;
-  if (ps.enabled(csph::F::deviatoric_stress)) S = ps[csph::F::deviatoric_stress];
-  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
-    mix(&x[i], sizeof(x[i]));
-    mix(&v[i], sizeof(v[i]));
-    mix(&rho[i], sizeof(rho[i]));
-    mix(&e[i], sizeof(e[i]));
-    if (!S.empty()) mix(&S[i], sizeof(S[i]));
-  }
-  return hsh;
-}
 
 int run(int argc, char** argv) {
   if (argc < 2) {
@@ -89,13 +59,13 @@ int run(int argc, char** argv) {
   const auto ph0 = sim.timer().seconds();
   const std::int64_t pairs0 = sim.interacting_pairs();
   std::vector<double> step_wall;
-  const double cpu1 = cpu_seconds(), t1 = csph::wall_seconds();
+  const double cpu1 = bench::cpu_seconds(), t1 = csph::wall_seconds();
   for (long s = 0; s < steps; ++s) {
     const double ts = csph::wall_seconds();
     sim.step();
     step_wall.push_back(csph::wall_seconds() - ts);
   }
-  const double wall = csph::wall_seconds() - t1, cpu = cpu_seconds() - cpu1;
+  const double wall = csph::wall_seconds() - t1, cpu = bench::cpu_seconds() - cpu1;
   std::sort(step_wall.begin(), step_wall.end());
   const double nd = static_cast<double>(sim.particles().n_owned()), sd = static_cast<double>(steps);
   const double med = step_wall[step_wall.size() / 2];
@@ -114,7 +84,7 @@ int run(int argc, char** argv) {
   for (std::size_t k = 0; k < names.size(); ++k)
     fmt::print("  {:<12} {:8.3f} s\n", names[k], secs[k] - (k < ph0.size() ? ph0[k] : 0.0));
   fmt::print("state hash (position, velocity, density, energy, S bits): {:016x}\n",
-             state_hash(sim.particles()));
+             bench::state_hash(sim.particles()));
   fmt::print(
       "RESULT particles={} threads={} steps={} wall_s={:.3f} psteps_per_s_core={:.4g} "
       "psteps_per_s_core_median={:.4g} psteps_per_cpu_s={:.4g} neighbours={:.2f}\n",
