@@ -121,6 +121,14 @@ TEST(StrengthDeck, UnphysicalValuesNameTheKey) {
   EXPECT_EQ(error_of(std::string(kDeck) +
                      "\n[[probes]]\nposition = [0.5, 0.5, 0.5]\nfields = [\"plastic_strain\"]\n"),
             "");
+  // Summation density (E80) is a fluid scheme: a strength model with it is a deck error.
+  const std::string sum =
+      error_of(with(kDeck, "t_end = 1.0", "t_end = 1.0\ncontinuity = \"summation\""));
+  EXPECT_NE(sum.find("[materials.al]"), std::string::npos) << sum;
+  EXPECT_NE(sum.find("summation"), std::string::npos) << sum;
+  EXPECT_EQ(error_of(with(with(kDeck, "t_end = 1.0", "t_end = 1.0\ncontinuity = \"summation\""),
+                          "strength = \"von_mises\"\n", "")),
+            "");
   const std::string req = error_of(with(kDeck, "al_6061", "pb_shell_paper"));
   EXPECT_NE(req.find("required parameter 'shear_modulus'"), std::string::npos) << req;
 }

@@ -107,6 +107,14 @@ SimulationConfig parse_deck(std::string_view text, const std::string& source_nam
   read_run(top, c);
   read_output(top, c);
   deck::read_materials(top, c);
+  // E80 sums m W over every neighbour whatever its material: a fluid scheme (docs/deck.md).
+  if (c.run.continuity == "summation")
+    for (const auto& m : c.materials)
+      if (!m.def.strength.empty())
+        throw InputError(fmt::format(
+            "{}: strength model '{}' cannot run with run.continuity = \"summation\" (E80, "
+            "for fluids); use \"riemann\" or \"mean\"",
+            m.where, m.def.strength));
   deck::read_bodies(top, c);
   deck::read_boundaries(top, c);
   deck::read_energy_sources(top, c);
