@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "cloud_testing.hpp"
 #include "csph/core/require.hpp"
 #include "csph/integrate/integrator.hpp"
 #include "csph/io/deck.hpp"
@@ -13,35 +14,13 @@
 using namespace csph;
 
 namespace {
-// Random particles in the unit cube with two "materials" (an impedance contrast).
-void random_state(ParticleStore& ps, std::size_t n, unsigned seed) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<double> U(0, 1), V(-1, 1);
-  ps.resize_owned(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool heavy = i % 3 == 0;
-    ps[F::position][i] = {U(g), U(g), U(g)};
-    ps[F::velocity][i] = {V(g), V(g), V(g)};
-    ps[F::mass][i] = heavy ? 11.0 : 1.2;
-    ps[F::density][i] = (heavy ? 11.0 : 1.2) * (1 + 0.2 * V(g));
-    ps[F::specific_energy][i] = 3 + V(g);
-    ps[F::pressure][i] = 5 + 4 * V(g);
-    ps[F::sound_speed][i] = heavy ? 2.5 : 3.5 + V(g);
-    ps[F::hugoniot_slope][i] = heavy ? 1.3 : 1.5;
-    ps[F::pressure_floor][i] = -1e300;
-    ps[F::smoothing_length][i] = 0.08 * (1 + 0.3 * U(g));
-  }
-}
-
 struct PairSetup {
   ParticleStore ps;
   NeighborList nl;
   PairWorkspace ws;
   explicit PairSetup(unsigned seed) {
-    random_state(ps, 1500, seed);
-    std::vector<double> r(ps.size());
-    for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
-    build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+    cloudtest::random_state(ps, 1500, seed);
+    cloudtest::list_within_h(ps, nl);
   }
   void rates(bool mean, bool correct) {
     if (correct) compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);

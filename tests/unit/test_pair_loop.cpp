@@ -2,34 +2,17 @@
 
 #include <random>
 
+#include "cloud_testing.hpp"
 #include "csph/physics/gradients.hpp"
 #include "csph/physics/pair_loop.hpp"
 
 using namespace csph;
 
 namespace {
-void random_state(ParticleStore& ps, std::size_t n, unsigned seed) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<double> U(0, 1), V(-1, 1);
-  ps.resize_owned(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool heavy = i % 3 == 0;  // two "materials" with an impedance contrast
-    ps[F::position][i] = {U(g), U(g), U(g)};
-    ps[F::velocity][i] = {V(g), V(g), V(g)};
-    ps[F::mass][i] = heavy ? 11.0 : 1.2;
-    ps[F::density][i] = (heavy ? 11.0 : 1.2) * (1 + 0.2 * V(g));
-    ps[F::pressure][i] = 5 + 4 * V(g);
-    ps[F::sound_speed][i] = heavy ? 2.5 : 3.5 + V(g);
-    ps[F::hugoniot_slope][i] = heavy ? 1.3 : 1.5;
-    ps[F::pressure_floor][i] = -1e300;
-    ps[F::smoothing_length][i] = 0.08 * (1 + 0.3 * U(g));
-  }
-}
-
 void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel,
                         bool correct = false, bool reconstruct = false) {
   ParticleStore ps;
-  random_state(ps, 2000, 5);
+  cloudtest::random_state(ps, 2000, 5);
   std::mt19937 g(9);
   std::uniform_real_distribution<double> U(-1, 1);
   for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -39,10 +22,8 @@ void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel,
     ps[F::pressure_gradient][i] = {U(g), U(g), U(g)};
     ps[F::strain_rate][i] = {U(g), U(g), U(g), U(g), U(g), U(g)};
   }
-  std::vector<double> r(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
   NeighborList nl;
-  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  cloudtest::list_within_h(ps, nl);
   PairWorkspace ws;
   PairOptions opt;
   opt.kernel = kernel;

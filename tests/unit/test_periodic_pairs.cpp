@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <random>
 
+#include "cloud_testing.hpp"
 #include "csph/materials/library.hpp"
 #include "csph/materials/material.hpp"
 #include "csph/physics/ghosts.hpp"
@@ -67,9 +68,7 @@ void make_setup(PeriodicCloud& s) {
   s.plan.apply(ps);
   s.image_source = periodic_image_sources(s.plan);
   for (std::int32_t src : s.image_source) (src >= 0 ? s.n_periodic : s.n_mirror) += 1;
-  std::vector<double> r(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
-  build_neighbor_list(ps[F::position], r, n, s.nl);
+  cloudtest::list_within_h(ps, s.nl);
 }
 
 double max_abs_diff(std::span<const double> a, std::span<const double> b, double& scale) {

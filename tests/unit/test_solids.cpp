@@ -6,6 +6,7 @@
 #include <fstream>
 #include <random>
 
+#include "cloud_testing.hpp"
 #include "csph/contact/solid.hpp"
 #include "csph/core/require.hpp"
 #include "csph/io/deck.hpp"
@@ -252,10 +253,8 @@ void check_solid_conservation(bool correct, bool reconstruct, contact::SolverKin
     ps[F::strain_rate][i] = {V(g), V(g), V(g), V(g), V(g), V(g)};
     ps[F::spin][i] = {V(g), V(g), V(g)};
   }
-  std::vector<double> r(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
   NeighborList nl;
-  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  cloudtest::list_within_h(ps, nl);
   PairWorkspace ws;
   PairOptions opt;
   opt.solver = solver;

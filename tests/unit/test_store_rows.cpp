@@ -7,6 +7,7 @@
 #include <cstring>
 #include <random>
 
+#include "cloud_testing.hpp"
 #include "csph/physics/ghosts.hpp"
 #include "csph/physics/gradients.hpp"
 #include "csph/physics/pair_loop.hpp"
@@ -43,9 +44,7 @@ void periodic_state(ParticleStore& ps, HaloPlan& plan, NeighborList& nl, std::si
   std::vector<Vec3> x(ps[F::position].begin(), ps[F::position].end());
   build_boundary_ghosts(b, x, 0.3, plan);
   plan.apply(ps);
-  std::vector<double> r(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) r[i] = ps[F::smoothing_length][i];
-  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  cloudtest::list_within_h(ps, nl);
 }
 
 template <class T>

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "cloud_testing.hpp"
 #include "csph/physics/summation.hpp"
 
 using namespace csph;
@@ -22,10 +23,8 @@ void check_against_brute_force(kernels::KernelKind kind) {
     ps[F::mass][i] = i % 4 == 0 ? 8.0 : 1.0;
     ps[F::smoothing_length][i] = 0.08 * (1 + 0.5 * U(g));
   }
-  std::vector<double> r(n);
-  for (std::size_t i = 0; i < n; ++i) r[i] = ps[F::smoothing_length][i];
   NeighborList nl;
-  build_neighbor_list(ps[F::position], r, n, nl);
+  cloudtest::list_within_h(ps, nl);
   std::vector<double> rho;
   compute_summation_density(ps, nl, kind, rho);
   ASSERT_EQ(rho.size(), n);
