@@ -48,7 +48,8 @@ void kick_drift_predict(ParticleStore& ps, double dt, const IntegratorOptions& o
   update_smoothing_length(ps, opt.h_factor);
 }
 
-void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt) {
+void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt,
+             std::span<const double> rho_end) {
   auto v = ps[F::velocity];
   auto rho = ps[F::density];
   auto e = ps[F::specific_energy];
@@ -64,7 +65,7 @@ void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt) {
     const Vec3 kick_n = v[i] - vh[i];  // dt/2 a^n (v is still the predicted velocity)
     const Vec3 kick_n1 = hdt * a[i];   // dt/2 a^{n+1}
     v[i] = vh[i] + kick_n1;
-    rho[i] = pade_density(rh[i], drho[i], hdt);
+    rho[i] = rho_end.empty() ? pade_density(rh[i], drho[i], hdt) : rho_end[i];
     // Compatible energy (E45): the rates were evaluated at the predicted velocity; re-centred on
     // the velocities the kicks actually used, kinetic + internal energy is conserved exactly.
     const Vec3 dk = kick_n1 - kick_n;

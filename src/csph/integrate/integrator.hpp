@@ -14,6 +14,7 @@
 //            edot^{n+1} re-expressed at v^{n+1}: kinetic + internal energy conserved exactly
 // Density uses the Pade(1,1) form rho' = rho (2 + eps)/(2 - eps), eps = (drho/dt / rho) dt (E40),
 // which keeps rho positive for |eps| < 2.
+#include <span>
 #include <string>
 
 #include "csph/particles/store.hpp"
@@ -41,7 +42,10 @@ inline double pade_density(double rho, double rate, double dt) {
 }
 
 void kick_drift_predict(ParticleStore& ps, double dt, const IntegratorOptions& opt);
-void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt);
+// rho_end: the end-of-step density where the scheme gives it directly (E80: the kernel sum at
+// x^{n+1}, owned order); empty: the Pade update of the continuity equation.
+void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt,
+             std::span<const double> rho_end = {});
 void update_smoothing_length(ParticleStore& ps, double h_factor);
 
 // Time-step vote over owned particles; dt_prev <= 0 disables the growth limit.

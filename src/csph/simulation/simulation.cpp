@@ -98,12 +98,9 @@ void Simulation::step() {
   evaluate_rates();  // phases: materials, (gradients), halo, pair loop
   {
     PhaseTimer::Scope s(timer_, ph_int_);
-    correct(ps_, dt_, int_opt_);
-    if (summation_density_) {  // E80: rho^{n+1} is the sum at x^{n+1} (this step's evaluation)
-      auto rho = ps_[F::density];
-      for (std::size_t i = 0; i < ps_.n_owned(); ++i) rho[i] = rho_sum_[i];
-      update_smoothing_length(ps_, int_opt_.h_factor);
-    }
+    // E80: rho^{n+1} is the kernel sum at x^{n+1}, from this step's evaluation.
+    correct(ps_, dt_, int_opt_,
+            summation_density_ ? std::span<const double>(rho_sum_) : std::span<const double>{});
   }
   if (has_strength_) {  // end-of-step yield return with history (E53)
     PhaseTimer::Scope s(timer_, ph_mat_);
