@@ -77,20 +77,17 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
   double* const gpd = reinterpret_cast<double*>(gp.data());
   double* const srd = reinterpret_cast<double*>(sr.data());
   double* const spd = reinterpret_cast<double*>(sp.data());
-  ws.buf.resize(static_cast<std::size_t>(nt));
-  ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
+  ws.prepare(nt);
 
 #pragma omp parallel
   {
     const int t = omp_get_thread_num();
-    std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
     // The static block of `omp for schedule(static)`: rows [lo, end) in the output columns, the
     // slab [end, hi) in the buffer.
-    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t, image_source);
-    ws.range[static_cast<std::size_t>(t)] = tr;
+    const ThreadRange tr = ws.begin_pass(nl, n, image_source, kStride, t, omp_get_num_threads());
+    std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
+    std::vector<std::int32_t>& cand = ws.cand[static_cast<std::size_t>(t)];
     const std::size_t end = tr.end;
-    std::vector<std::int32_t> cand;  // a row's entries inside the support
-    b.assign(kStride * (tr.hi - end), 0.0);
     const double zero[kStride] = {};
     for (std::size_t i = tr.lo; i < end; ++i) rows.store(i, zero);
     for (std::size_t i = tr.lo; i < end; ++i) {
@@ -145,10 +142,8 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
   for (std::size_t i = 0; i < n; ++i) {
     double s[kStride] = {};
     for (int t = 0; t < nt; ++t) {
-      // A buffer not covering i holds exact zeros there: skipping it leaves every sum bitwise.
-      const ThreadRange& tr = ws.range[static_cast<std::size_t>(t)];
-      if (i < tr.end || i >= tr.hi) continue;
-      const double* bi = &ws.buf[static_cast<std::size_t>(t)][kStride * (i - tr.end)];
+      const double* bi = ws.slab_row(t, i, kStride);
+      if (!bi) continue;
       for (int c = 0; c < kStride; ++c) s[c] += bi[c];
     }
     // Last, the owning thread's rows (the slabs cover only particles of later blocks).

@@ -146,21 +146,18 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
   const RateRows rows{a, drho, de, vs};
   static_assert(sizeof(Vec3) == 3 * sizeof(double));
   double* const ad = reinterpret_cast<double*>(a.data());  // as in analysis/probes.cpp
-  ws.buf.resize(static_cast<std::size_t>(nt));
-  ws.range.assign(static_cast<std::size_t>(nt), ThreadRange{});
+  ws.prepare(nt);
   std::int64_t npairs = 0;
 
 #pragma omp parallel reduction(+ : npairs)
   {
     const int t = omp_get_thread_num();
-    std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
     // The static block of `omp for schedule(static)`: rows [lo, end) in the rate columns, the
     // slab [end, hi) in the buffer.
-    const ThreadRange tr = thread_range(nl, n, omp_get_num_threads(), t, image_source);
-    ws.range[static_cast<std::size_t>(t)] = tr;
+    const ThreadRange tr = ws.begin_pass(nl, n, image_source, 6, t, omp_get_num_threads());
+    std::vector<double>& b = ws.buf[static_cast<std::size_t>(t)];
+    std::vector<std::int32_t>& cand = ws.cand[static_cast<std::size_t>(t)];
     const std::size_t end = tr.end;
-    std::vector<std::int32_t> cand;  // a row's entries inside the support
-    b.assign(6 * (tr.hi - end), 0.0);
     for (std::size_t i = tr.lo; i < end; ++i) {
       a[i] = Vec3{};
       drho[i] = de[i] = vs[i] = 0.0;
@@ -296,10 +293,8 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
     Vec3 ai{};
     double dr = 0, dee = 0, vm = c[i];
     for (int t = 0; t < nt; ++t) {
-      // A buffer not covering i holds exact zeros there: skipping it leaves every sum bitwise.
-      const ThreadRange& tr = ws.range[static_cast<std::size_t>(t)];
-      if (i < tr.end || i >= tr.hi) continue;
-      const double* bi = &ws.buf[static_cast<std::size_t>(t)][6 * (i - tr.end)];
+      const double* bi = ws.slab_row(t, i, 6);
+      if (!bi) continue;
       ai += Vec3{bi[0], bi[1], bi[2]};
       dr += bi[3];
       dee += bi[4];

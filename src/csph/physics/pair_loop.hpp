@@ -48,8 +48,32 @@ struct PairWorkspace {
   // Per thread: 6 (pair loop) or 18 (gradients) doubles per particle of the slab [end, hi) beyond
   // its own block; the block itself accumulates in the output columns.
   std::vector<std::vector<double>> buf;
-  std::vector<ThreadRange> range;   // per thread, set by the last pass
-  std::vector<PairSideConst> side;  // pair loop: per particle, owned and ghosts
+  std::vector<ThreadRange> range;               // per thread, set by the last pass
+  std::vector<std::vector<std::int32_t>> cand;  // per thread: a row's entries inside the support
+  std::vector<PairSideConst> side;              // pair loop: per particle, owned and ghosts
+
+  // Before the parallel region of a pass: one buffer, range and candidate list per thread.
+  void prepare(int nt) {
+    const auto T = static_cast<std::size_t>(nt);
+    buf.resize(T), cand.resize(T);
+    range.assign(T, ThreadRange{});
+  }
+  // Inside it: thread t's static block and slab for this pass (kept in range[t]), its slab
+  // buffer zeroed with `stride` doubles per particle of [end, hi).
+  ThreadRange begin_pass(const NeighborList& nl, std::size_t n, const ImageMap& img,
+                         std::size_t stride, int t, int nt) {
+    const ThreadRange tr = thread_range(nl, n, nt, t, img);
+    range[static_cast<std::size_t>(t)] = tr;
+    buf[static_cast<std::size_t>(t)].assign(stride * (tr.hi - tr.end), 0.0);
+    return tr;
+  }
+  // After it: thread t's slab row of particle i, or nullptr where t's slab does not cover i (a
+  // buffer not covering i holds exact zeros there, so skipping it leaves every sum bitwise).
+  const double* slab_row(int t, std::size_t i, std::size_t stride) const {
+    const ThreadRange& tr = range[static_cast<std::size_t>(t)];
+    if (i < tr.end || i >= tr.hi) return nullptr;
+    return &buf[static_cast<std::size_t>(t)][stride * (i - tr.end)];
+  }
 };
 
 // Computes acceleration, density_rate, energy_rate and signal_speed for the owned particles from
