@@ -104,8 +104,11 @@ inline double equivalent_stress(const SymTensor3& S) {
 
 // Equivalent strain rate sqrt(2/3 dev(D):dev(D)) (S3); equals |eps_dot| in incompressible
 // uniaxial stress, and 2/3 |eps_dot| in uniaxial strain.
+inline double equivalent_strain_rate(const SymTensor3& D) {
+  return std::sqrt((2.0 / 3.0) * D.deviator().ddot());
+}
 inline double equivalent_strain_rate(const Tensor3& L) {
-  return std::sqrt((2.0 / 3.0) * L.sym().deviator().ddot());
+  return equivalent_strain_rate(L.sym());
 }
 
 struct ReturnResult {

@@ -24,15 +24,6 @@ namespace csph::strength {
 
 namespace {
 
-Tensor3 sym_tensor(const SymTensor3& d) {
-  Tensor3 L;
-  L.m[0][0] = d.xx, L.m[1][1] = d.yy, L.m[2][2] = d.zz;
-  L.m[0][1] = L.m[1][0] = d.xy;
-  L.m[1][2] = L.m[2][1] = d.yz;
-  L.m[2][0] = L.m[0][2] = d.zx;
-  return L;
-}
-
 RiemannSpeed speed_of(double v) {
   return v < 0.5 ? RiemannSpeed::longitudinal
                  : (v < 1.5 ? RiemannSpeed::bulk : RiemannSpeed::damage_weighted);
@@ -56,7 +47,7 @@ class JohnsonHolmquistModel final : public StrengthModel {
     const auto d = ps[F::strain_rate];
 #pragma omp parallel for schedule(static)
     for (std::size_t i = b; i < e; ++i) {
-      const double ed = equivalent_strain_rate(sym_tensor(d[i]));
+      const double ed = equivalent_strain_rate(d[i]);
       radial_return(S[i], strength_limit(p_, P[i], D[i], ed), p_.G);  // no history (E64)
       seq[i] = equivalent_stress(S[i]);
       c[i] = riemann_speed({speed_}, c[i], p_.G, rho[i], D[i]);  // c[i] = c_B from the EOS
@@ -74,7 +65,7 @@ class JohnsonHolmquistModel final : public StrengthModel {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = b; i < e; ++i) {
       JhState st{S[i], D[i], ep[i], dP[i]};
-      const JhStep r = jh_return(p_, equivalent_strain_rate(sym_tensor(d[i])), dt, rho[i], st);
+      const JhStep r = jh_return(p_, equivalent_strain_rate(d[i]), dt, rho[i], st);
       S[i] = st.S, D[i] = st.D, ep[i] = st.eps_p, dP[i] = st.dP_bulk;  // (E65)
       seq[i] = r.sigma_eq;
     }
