@@ -142,7 +142,11 @@ def analyse(rep, runs, summs, out):
         rep.info(f"({v}) peak interface velocity (km/s)", pk, "", f"at t = {m['t_peak']:.3f} us")
         rep.check(f"({v}) interface velocity at t_end / peak (release)", m["final_interface_velocity"] / pk,
                   0.9, "< 0.9", m["final_interface_velocity"] < 0.9 * pk)
-        rep.conservation(f"plate_impact_b4c_{v}", summ)
+        # Periodic in y and z, free ends in x: no wall acts, so momentum is a criterion (the ghost
+        # spin bug of 9319096 broke it by 8.4e-5).
+        s0 = verify.snap.at_time(runs[v], 0.0)
+        p0 = float(np.linalg.norm((s0["mass"][:, None] * s0["velocity"]).sum(axis=0)))
+        rep.conservation(f"plate_impact_b4c_{v}", summ, momentum_ref=p0)
     fig = os.path.join(out, "plate_impact_b4c.png")
     res = fig3.main([runs["b"], runs["c"], "-o", fig, "--labels", "Table I(b)", "Table I(c)"])
     rep.info("max |u_b - u_c| / peak u, whole history", res["max_abs_du_over_peak"], "",
@@ -172,11 +176,6 @@ def analyse(rep, runs, summs, out):
              abs(m_b["precursor_interface_velocity"] - m_c["precursor_interface_velocity"]) / peak)
     rep.info("main-wave arrival (half peak) at the interface, c - b (us)",
              m_c["main_wave_arrival_interface"] - m_b["main_wave_arrival_interface"])
-    for v in ("b", "c"):
-        s0 = verify.snap.at_time(runs[v], 0.0)
-        p0 = float(np.linalg.norm((s0["mass"][:, None] * s0["velocity"]).sum(axis=0)))
-        rep.info(f"({v}) |momentum change| / initial momentum (periodic slab, free ends)",
-                 summs[v]["conservation"]["momentum_abs_change"] / p0, "", "not a criterion")
     return fig
 
 
