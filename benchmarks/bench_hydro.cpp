@@ -208,8 +208,9 @@ int run(const Args& a) {
   fmt::print("steps: {}\n", a.steps);
   fmt::print("simulated time: {:.6g} us (last dt {:.4g} us, limited by {})\n", sim.time(), sim.dt(),
              sim.last_vote().limiter);
-  fmt::print("state hash (position, velocity, density, energy bits): {:016x}\n",
-             bench::state_hash(sim.particles()));
+  fmt::print(
+      "state hash (position, velocity, density, energy and, with strength, S bits): {:016x}\n",
+      bench::state_hash(sim.particles()));
   fmt::print("initialize (not in the rates below): {:.3f} s\n", t_init);
   fmt::print("wall time: {:.3f} s ({:.4f} s/step)\n", wall, wall / steps);
   fmt::print("step wall time: median {:.4f} s, min {:.4f} s, max {:.4f} s\n", step_median, step_min,
