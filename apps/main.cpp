@@ -16,6 +16,7 @@
 #include "csph/materials/eos.hpp"
 #include "csph/materials/library.hpp"
 #include "csph/materials/strength.hpp"
+#include "csph/parallel/comm.hpp"
 #include "csph/setup/estimate.hpp"
 #include "csph/simulation/packing_report.hpp"
 #include "csph/simulation/simulation.hpp"
@@ -148,7 +149,7 @@ std::string restart_dir(const std::string& ckpt) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int cli_main(int argc, char** argv) {
   // Large blocks (the neighbour rebuild's temporaries) get their own mappings and go back to the
   // OS when freed, rather than staying on the heap: resident 779 -> 670 B/particle at 10^6
   // (docs/performance.md section 3.0). The default threshold is dynamic and grows to 32 MB.
@@ -291,4 +292,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  // MPI only under a launcher (parallel/comm.hpp): `csph` alone makes no MPI call.
+  par::Comm::init(&argc, &argv);
+  const int rc = cli_main(argc, argv);
+  par::Comm::finalize();
+  return rc;
 }
