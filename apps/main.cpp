@@ -7,12 +7,14 @@
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 
 #include "csph/analysis/analyze_run.hpp"
 #include "csph/io/deck.hpp"
+#include "csph/io/hdf5_file.hpp"
 #include "csph/materials/eos.hpp"
 #include "csph/materials/library.hpp"
 #include "csph/materials/strength.hpp"
@@ -295,9 +297,15 @@ int cli_main(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
+  // HDF5 is closed below, not by its exit handler (hdf5_file.hpp: after a failed write it would
+  // crash). A file-size limit (ulimit -f) then fails a write with EFBIG, reported as a runtime
+  // failure with exit 2, instead of killing the process with SIGXFSZ.
+  h5::library_init();
+  std::signal(SIGXFSZ, SIG_IGN);
   // MPI only under a launcher (parallel/comm.hpp): `csph` alone makes no MPI call.
   par::Comm::init(&argc, &argv);
   const int rc = cli_main(argc, argv);
+  h5::library_close();
   par::Comm::finalize();
   return rc;
 }

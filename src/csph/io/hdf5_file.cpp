@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <system_error>
 
@@ -33,18 +34,40 @@ void quiet_hdf5_errors() {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 
-// The innermost message on the HDF5 error stack: the actual cause (e.g. errno text), where the
-// outer ones only say which API call failed.
+// Write files whose H5Fclose failed. HDF5 1.10 keeps such a file half closed: closing it again,
+// or its exit handler H5F_term_package doing so, crashes (SIGSEGV in H5F__close_cb after a flush
+// that hit ENOSPC). They are never closed again; library_close() then leaves the library alone.
+std::atomic<int> g_unclosed{0};
+
+herr_t close_file(hid_t id) {
+  const herr_t r = H5Fclose(id);
+  if (r < 0) g_unclosed.fetch_add(1);
+  return r;
+}
+
+// The cause on the HDF5 error stack: the operating system's message where a driver call failed
+// (the sec2 driver puts "errno = 28, error message = 'No space left on device'" in its text),
+// else the innermost message, where the outer ones only say which API call failed.
 std::string hdf5_error_text() {
-  std::string msg;
+  struct Found {
+    std::string innermost, system;
+  } found;
   auto cb = [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
-    auto* s = static_cast<std::string*>(out);
-    if (s->empty() && e && e->desc) *s = e->desc;
+    auto* f = static_cast<Found*>(out);
+    if (!e || !e->desc) return 0;
+    const std::string d = e->desc;
+    if (f->innermost.empty()) f->innermost = d;
+    const std::string key = "error message = '";
+    if (const auto b = d.find(key); f->system.empty() && b != std::string::npos) {
+      const auto s = b + key.size();
+      f->system = d.substr(s, d.find('\'', s) - s);
+    }
     return 0;
   };
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, cb, &msg);
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, cb, &found);
   H5Eclear2(H5E_DEFAULT);
-  return msg;
+  if (!found.system.empty()) return found.system;
+  return found.innermost.empty() ? std::string() : "HDF5: " + found.innermost;
 }
 
 hid_t mem_type(Elem e) {
@@ -100,9 +123,12 @@ void File::check(herr_t status, const char* what, const std::string& name) const
 }
 
 void File::fail(const std::string& what) const {
-  const std::string cause = hdf5_error_text();
+  fail(what, hdf5_error_text());
+}
+
+void File::fail(const std::string& what, const std::string& cause) const {
   std::string msg = path_ + ": " + what;
-  if (!cause.empty()) msg += " (HDF5: " + cause + ")";
+  if (!cause.empty()) msg += " (" + cause + ")";
   if (writing_) throw RuntimeFailure(msg);
   throw InputError(msg);
 }
@@ -115,7 +141,7 @@ File File::create(const std::string& path) {
   H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
   f.file_ = Id(
       f.check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "cannot create HDF5 file"),
-      H5Fclose);
+      close_file);
   f.dxpl_ = Id(f.check(H5Pcreate(H5P_DATASET_XFER), "cannot create a transfer list"), H5Pclose);
   return f;
 }
@@ -129,7 +155,7 @@ File File::open_read(const std::string& path) {
   Id fapl(f.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create a file access list"), H5Pclose);
   H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
   f.file_ =
-      Id(f.check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl), "cannot open HDF5 file"), H5Fclose);
+      Id(f.check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl), "cannot open HDF5 file"), close_file);
   f.dxpl_ = Id(f.check(H5Pcreate(H5P_DATASET_XFER), "cannot create a transfer list"), H5Pclose);
   return f;
 }
@@ -139,10 +165,13 @@ void File::close() {
   if (file_.get() < 0) return;
   const hid_t id = file_.release();
   if (writing_ && H5Fflush(id, H5F_SCOPE_GLOBAL) < 0) {
-    H5Fclose(id);
-    fail("cannot flush file");
+    // The cause before the close's errors (which only say the cache is in a bad state).
+    const std::string cause = hdf5_error_text();
+    close_file(id);
+    H5Eclear2(H5E_DEFAULT);
+    fail("cannot write file", cause);
   }
-  if (H5Fclose(id) < 0) fail("cannot close file");
+  if (close_file(id) < 0) fail(writing_ ? "cannot write file" : "cannot close file");
 }
 
 Id File::create_group(hid_t parent, const std::string& name) const {
@@ -392,9 +421,25 @@ void write_atomically(const std::string& path, const std::function<void(File&)>&
     f.close();
     replace_file(tmp, path);
   } catch (...) {
+    // Emptied first: a file HDF5 could not close stays open, and its unlinked blocks would stay
+    // allocated on a full disk until the process ends (summary.json and log.txt need them).
+    [[maybe_unused]] const int rc = ::truncate(tmp.c_str(), 0);  // fails if never created
     fs::remove(tmp, ec);
     throw;
   }
+}
+
+void library_init() {
+  H5dont_atexit();
+}
+
+bool library_close() {
+  if (g_unclosed.load() > 0) return false;
+  return H5close() >= 0;
+}
+
+int unclosed_files() {
+  return g_unclosed.load();
 }
 
 }  // namespace csph::h5

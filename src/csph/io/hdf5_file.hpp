@@ -110,6 +110,7 @@ class File {
   [[noreturn]] void fail(const std::string& what) const;
 
  private:
+  [[noreturn]] void fail(const std::string& what, const std::string& cause) const;
   File(std::string path, bool writing) : path_(std::move(path)), writing_(writing) {}
   hid_t check(hid_t id, const std::string& what) const;
   void check(herr_t status, const char* what, const std::string& name) const;
@@ -128,5 +129,15 @@ void write_atomically(const std::string& path, const std::function<void(File&)>&
 // Renames a fully written temp file over `final_path` after syncing it to disk; throws
 // RuntimeFailure. Shared with the text outputs (XDMF) that need the same guarantee.
 void replace_file(const std::string& tmp_path, const std::string& final_path);
+
+// The library's life in a process (apps/main.cpp). library_init() comes before any other HDF5
+// call and removes HDF5's exit handler; library_close() closes the library at a controlled point
+// instead (H5close: every identifier still open, then the library). A write file whose close
+// failed (a full disk, a file-size limit, an I/O error) is left half closed by HDF5 1.10, and
+// closing it again crashes: library_close() then returns false without touching the library,
+// and the process exits with it open (its temp file is already emptied and removed).
+void library_init();
+bool library_close();
+int unclosed_files();  // write files whose close failed in this process
 
 }  // namespace csph::h5

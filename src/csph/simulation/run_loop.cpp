@@ -189,6 +189,8 @@ RunStatus Simulation::run(const std::string& out_dir) {
     message = dynamic_cast<const RuntimeFailure*>(&e) != nullptr
                   ? std::string(e.what())
                   : fmt::format("internal error: {}", e.what());
+    if (g_signal.load() != 0)  // the failure was the interrupt's checkpoint
+      message += fmt::format(" (after signal {})", g_signal.load());
     message += last_checkpoint_.empty() ? std::string(" (no checkpoint written)")
                                         : fmt::format(" (last checkpoint: {})", last_checkpoint_);
   }
