@@ -194,4 +194,25 @@ bad(["run", ctx.path("he_unreached.toml"), "-o", out], "programmed burn with no 
 bad(["run", ctx.path("he_pellet.toml"), "-o", out], "detonator cut off from the explosive",
     "detonators.0", "lights 8 explosive particles, which are cut off")
 
+# Errors found only once the particles exist name the deck table (file:line), and errors in a
+# table that --set created name the --set argument.
+with open(deck) as f:
+    text = f.read()
+with open(ctx.path("source_outside.toml"), "w") as f:
+    f.write(text + "\n[[energy_sources]]\nposition = [5.0, 5.0, 5.0]\nradius = 0.1\nenergy = 1.0\n")
+line = text.count("\n") + 2
+bad(["run", ctx.path("source_outside.toml"), "-o", out], "energy source outside every body",
+    f"source_outside.toml:{line}:1: energy_sources.0", "no particle inside")
+with open(ctx.path("probe_nothing.toml"), "w") as f:
+    f.write(text + "\n[[probes]]\nname = \"visar\"\nkind = \"interface\"\nmaterial = \"gas\"\n"
+            "position = [2.0, 0.06, 0.06]\nnormal = [1.0, 0.0, 0.0]\n")
+bad(["run", ctx.path("probe_nothing.toml"), "-o", out], "interface probe that selects nothing",
+    f"probe_nothing.toml:{line}:1: probes.2", "probe 'visar' (kind interface)")
+bad(["run", deck, "-o", out, "--set", "bodies.2.spacing=0.1"], "a body table created by --set",
+    "--set bodies.2.spacing=0.1: bodies.2.material", "missing")
+bad(["run", deck, "-o", out, "--set", "energy_sources.0.position=[5,5,5]", "--set",
+     "energy_sources.0.radius=0.1", "--set", "energy_sources.0.energy=1"],
+    "an energy source created by --set outside every body",
+    "--set energy_sources.0.position=[5,5,5]: energy_sources.0", "no particle inside")
+
 sys.exit(it.finish(ctx))

@@ -313,7 +313,7 @@ TEST(DeckSet, OverridesAddsAndIndexes) {
 }
 
 TEST(DeckSet, BadSetIsRejected) {
-  expect_error(kBase, {"test.toml: --set run.cfl: run.cfl: must be in (0, 1], got 2"},
+  expect_error(kBase, {"test.toml: --set run.cfl=2: run.cfl: must be in (0, 1], got 2"},
                {"run.cfl=2"});
   expect_error(kBase, {"test.toml: --set run.cfll", "run.cfll: unknown key", "did you mean 'cfl'?"},
                {"run.cfll=0.2"});
@@ -326,6 +326,11 @@ TEST(DeckSet, BadSetIsRejected) {
   expect_error(kBase, {"test.toml: --set bodies.x=1", "expected an index"}, {"bodies.x=1"});
   expect_error(kBase, {"test.toml: --set run.cfl", "expected a number, got string"},
                {"run.cfl=abc"});
+  // An error in a table that --set created names the argument (it has no line).
+  expect_error(kBase,
+               {"test.toml: --set probes.0.every=2: probes.0.position: required 3-vector is "
+                "missing"},
+               {"probes.0.every=2"});
 }
 
 TEST(DeckSet, ApplySetDirectly) {
@@ -336,7 +341,10 @@ TEST(DeckSet, ApplySetDirectly) {
   EXPECT_EQ(t["a"]["b"]["c"].value<double>(), 1.5);
   EXPECT_EQ(t["a"]["list"][0]["x"].value<std::string>(), "s");
   EXPECT_EQ(t["a"]["list"][1]["x"].value<std::string>(), "bare words");
-  EXPECT_EQ(t["a"]["b"]["c"].node()->source().path->c_str(), std::string("--set a.b.c"));
+  EXPECT_EQ(t["a"]["b"]["c"].node()->source().path->c_str(), std::string("--set a.b.c=1.5"));
+  // A table the path creates is located by the argument that created it.
+  EXPECT_EQ(t["a"]["list"][1].node()->source().path->c_str(),
+            std::string("--set a.list.1.x=bare words"));
   EXPECT_THROW(apply_set(t, "=1"), InputError);
   EXPECT_THROW(apply_set(t, "a.list.5.x=1"), InputError);
 }

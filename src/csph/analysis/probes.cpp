@@ -52,9 +52,9 @@ void ProbeSet::init(std::vector<ProbeDef> defs, const ParticleStore& ps) {
       layer_[p] = interface_layer(defs_[p], ps);
       if (layer_[p].empty())
         throw InputError(fmt::format(
-            "probe '{}' (kind interface): no particle of its material lies on the window side "
-            "(x - position).normal >= 0 within radius",
-            defs_[p].name));
+            "{}{}probe '{}' (kind interface): no particle of its material lies on the window "
+            "side (x - position).normal >= 0 within radius",
+            defs_[p].where, defs_[p].where.empty() ? "" : ": ", defs_[p].name));
       continue;
     }
     double best = std::numeric_limits<double>::infinity();

@@ -24,6 +24,7 @@ struct ProbeDef {
   int material = -1;
   Vec3 normal{1, 0, 0};
   double radius = 1e300;
+  std::string where;  // the deck's "FILE:LINE:COL: probes.N", for messages
 };
 
 // Ids of the interface layer of `d` in `ps` (sorted); empty if no particle qualifies.

@@ -55,6 +55,7 @@ struct ProbeSpec {
   std::string material;   // interface: the window material
   Vec3 normal{1, 0, 0};   // interface: unit normal pointing into the window material
   double radius = 1e300;  // interface: lateral radius of the averaged patch, mm
+  std::string where;      // "FILE:LINE:COL: probes.N" of its table, for messages
 };
 
 // [[detonators]]: at `time` the explosive particles within `radius` of `position` (the nearest

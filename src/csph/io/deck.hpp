@@ -3,8 +3,9 @@
 //
 // Strict means: an unknown key, a wrong type or a value out of its physical range is an
 // InputError whose what() reads "FILE:LINE:COL: key.path: message" (with "(did you mean 'x'?)"
-// where an allowed name is within edit distance 2). A value that came from --set is located as
-// "FILE: --set key.path" instead of by line. Nothing is run on error.
+// where an allowed name is within edit distance 2). A value that came from --set (or a table that
+// --set created) is located as "FILE: --set key.path=VALUE" instead of by line. Nothing is run on
+// error.
 #include <toml++/toml.h>
 
 #include <string>
@@ -29,7 +30,8 @@ SimulationConfig parse_deck(std::string_view text, const std::string& source_nam
 // [1, 2], true, { x = 1 }); if that fails it is taken as a bare string. Arrays (of tables) are
 // addressed by 0-based index: bodies.0.spacing; an index equal to the array's size appends.
 // Missing tables are created (a missing key followed by an index creates an array). The new
-// node's source path is "--set a.b.c". Throws InputError on malformed input.
+// node's source path, and that of every table or array it creates, is the whole argument
+// "--set a.b.c=VALUE", so that errors name it. Throws InputError on malformed input.
 void apply_set(toml::table& root, const std::string& assignment);
 
 }  // namespace csph

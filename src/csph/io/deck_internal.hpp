@@ -15,7 +15,8 @@
 
 namespace csph::deck {
 
-// "FILE:LINE:COL", "FILE: --set key.path" (a node that came from --set) or "FILE" (no source).
+// "FILE:LINE:COL", "FILE: --set key.path=VALUE" (a node that came from --set) or "FILE" (no
+// source).
 std::string location(const std::string& file, const toml::source_region& r);
 
 // Throws InputError "LOC: key: msg".

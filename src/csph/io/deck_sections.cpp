@@ -302,6 +302,7 @@ void read_energy_sources(const Table& root, SimulationConfig& c) {
     const Table b(root.file(), *list[i], fmt::format("energy_sources.{}", i),
                   {"position", "radius", "energy"});
     EnergySourceSpec s;
+    s.where = fmt::format("{}: energy_sources.{}", location(root.file(), list[i]->source()), i);
     s.position = b.vec3("position");
     s.radius = b.number("radius", kPositive);
     s.energy = b.number("energy", kPositive);
@@ -321,6 +322,7 @@ void read_probes(const Table& root, SimulationConfig& c) {
     if (kind == "interface") keys.insert(keys.end(), {"material", "normal", "radius"});
     const Table b(root.file(), *list[i], fmt::format("probes.{}", i), keys);
     ProbeSpec s;
+    s.where = fmt::format("{}: probes.{}", location(root.file(), list[i]->source()), i);
     s.name = b.string("name", fmt::format("probe{}", i));
     if (!is_bare_key(s.name)) b.fail_at("name", "must be a non-empty name of [A-Za-z0-9_-]");
     for (std::size_t j = 0; j < i; ++j)

@@ -70,11 +70,14 @@ void apply_set(toml::table& root, const std::string& assignment) {
       --depth;
   }
 
-  const std::string src = "--set " + key;
+  // Values and the tables and arrays the path creates are located by the whole argument.
+  const std::string src = "--set " + key + "=" + text;
   std::optional<toml::table> doc = parse_value(text, src);
   if (!doc) doc = parse_value(deck::toml_quote(text), src);  // a bare string
   if (!doc) throw bad("value is not valid UTF-8 text");
   toml::node& value = *doc->get("v");
+  auto fresh_table = [&] { return std::move(*parse_value("{}", src)->get_as<toml::table>("v")); };
+  auto fresh_array = [&] { return std::move(*parse_value("[]", src)->get_as<toml::array>("v")); };
 
   toml::node* cur = &root;
   std::string walked;
@@ -92,9 +95,9 @@ void apply_set(toml::table& root, const std::string& assignment) {
       toml::node* child = t->get(seg);
       if (!child) {
         if (next_is_index)
-          t->insert_or_assign(seg, toml::array{});
+          t->insert_or_assign(seg, fresh_array());
         else
-          t->insert_or_assign(seg, toml::table{});
+          t->insert_or_assign(seg, fresh_table());
         child = t->get(seg);
       }
       cur = child;
@@ -114,9 +117,9 @@ void apply_set(toml::table& root, const std::string& assignment) {
       }
       if (idx == a->size()) {
         if (next_is_index)
-          a->push_back(toml::array{});
+          a->push_back(fresh_array());
         else
-          a->push_back(toml::table{});
+          a->push_back(fresh_table());
       }
       cur = a->get(idx);
     } else {

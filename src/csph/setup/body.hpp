@@ -54,6 +54,7 @@ struct EnergySourceSpec {
   Vec3 position{};
   double radius = 0;
   double energy = 0;
+  std::string where;  // "FILE:LINE:COL: energy_sources.N" of its table, for messages
 };
 
 }  // namespace csph

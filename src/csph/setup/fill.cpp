@@ -157,8 +157,9 @@ void deposit_energy(const EnergySourceSpec& src, ParticleStore& ps) {
   for (std::size_t i = 0; i < ps.n_owned(); ++i)
     wsum += kernels::WendlandC2::w(norm(x[i] - src.position), hk);
   if (!(wsum > 0))
-    throw InputError(fmt::format("energy source at [{}, {}, {}] radius {}: no particle inside",
-                                 src.position.x, src.position.y, src.position.z, src.radius));
+    throw InputError(fmt::format("{}{}energy source at [{}, {}, {}] radius {}: no particle inside",
+                                 src.where, src.where.empty() ? "" : ": ", src.position.x,
+                                 src.position.y, src.position.z, src.radius));
   for (std::size_t i = 0; i < ps.n_owned(); ++i) {
     const double w = kernels::WendlandC2::w(norm(x[i] - src.position), hk);
     if (w > 0) u[i] += src.energy * (w / wsum) / m[i];

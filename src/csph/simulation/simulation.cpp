@@ -102,7 +102,8 @@ void Simulation::initialize() {
 void Simulation::init_probes() {
   std::vector<ProbeDef> defs;
   for (const auto& p : cfg_.probes) {
-    ProbeDef d{p.name, p.position, {}, p.every};
+    ProbeDef d;
+    d.name = p.name, d.position = p.position, d.every = p.every, d.where = p.where;
     for (const auto& f : p.fields) d.fields.push_back(find_field(f));
     if (p.kind == "interface")
       d.interface = true, d.material = cfg_.material_id(p.material), d.normal = p.normal,
