@@ -274,6 +274,7 @@ int cli_main(int argc, char** argv) {
     if (app.got_subcommand("restart")) {
       if (!fs::is_regular_file(ckpt))
         throw InputError(fmt::format("checkpoint '{}' does not exist or is not a file", ckpt));
+      for (const auto& s : sets) check_restart_set(s);
       const std::string deck_text = read_deck_from_file(ckpt);
       SimulationConfig cfg = parse_deck(deck_text, ckpt + ":deck", sets);
       if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);

@@ -333,6 +333,23 @@ TEST(DeckSet, BadSetIsRejected) {
                {"probes.0.every=2"});
 }
 
+TEST(DeckSet, RestartTakesRunOutputAndMetaKeysOnly) {
+  for (const char* ok : {"run.t_end=2", "output.snapshot_every=0.1", "meta.title=x", "run=1"})
+    EXPECT_NO_THROW(check_restart_set(ok)) << ok;
+  for (const char* no : {"bodies.0.spacing=0.05", "materials.lead.rho0=11", "boundaries.0.offset=1",
+                         "energy_sources.0.energy=1", "probes.0.every=1", "detonators.0.time=1",
+                         "packing.relax_steps=3", "model.x=1"}) {
+    try {
+      check_restart_set(no);
+      ADD_FAILURE() << no << " accepted";
+    } catch (const InputError& e) {
+      const std::string key = std::string(no).substr(0, std::string(no).find('='));
+      EXPECT_HAS(std::string(e.what()),
+                 "--set " + std::string(no) + ": '" + key + "' cannot change on restart");
+    }
+  }
+}
+
 TEST(DeckSet, ApplySetDirectly) {
   toml::table t;
   apply_set(t, "a.b.c=1.5");

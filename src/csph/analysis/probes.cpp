@@ -171,15 +171,26 @@ std::string ProbeSet::save_state() const {
 
 void ProbeSet::load_state(const std::string& str) {
   std::istringstream s(str);
+  auto bad = [&](std::size_t p, const std::string& what) {
+    return InputError(fmt::format("probe {} '{}': {}", p, defs_[p].name, what));
+  };
   for (std::size_t p = 0; p < defs_.size(); ++p) {
-    s >> ids_[p] >> last_[p];
+    if (!(s >> ids_[p] >> last_[p]) || ids_[p] < -1 || !std::isfinite(last_[p]))
+      throw bad(p, "expected a tracked id >= -1 and a finite last sample time");
     if (defs_[p].interface) {
       std::size_t n = 0;
-      s >> n;
+      // Each id takes two characters at least: a count beyond that is damage, not a layer.
+      if (!(s >> n) || n == 0 || n > str.size() / 2)
+        throw bad(p, "expected the interface layer's particle count");
       layer_[p].assign(n, 0);
-      for (auto& i : layer_[p]) s >> i;
+      for (auto& i : layer_[p])
+        if (!(s >> i)) throw bad(p, fmt::format("expected {} layer particle ids", n));
+      if (!std::is_sorted(layer_[p].begin(), layer_[p].end()))
+        throw bad(p, "the layer's ids are not sorted");
     }
   }
+  if (!(s >> std::ws).eof())
+    throw InputError(fmt::format("text after the state of the deck's {} probes", defs_.size()));
 }
 
 }  // namespace csph

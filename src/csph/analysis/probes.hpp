@@ -38,7 +38,8 @@ class ProbeSet {
   std::string header() const;
   // Appends one row if any probe is due at time t (force: always).
   void sample(double t, const ParticleStore& ps, std::ostream& out, bool force = false);
-  // Tracked ids and last sample times, for checkpoints.
+  // Tracked ids and last sample times, for checkpoints. load_state parses strictly (one entry
+  // per probe of init(), nothing after) and throws InputError naming the probe.
   std::string save_state() const;
   void load_state(const std::string& s);
 

@@ -32,7 +32,7 @@ LoadedCheckpoint read_checkpoint(const std::string& path, ParticleStore& ps) {
   for (const auto& k : f.attr_names(scalars)) out.state.scalars[k] = f.read_attr_f64(scalars, k);
   for (const auto& k : f.attr_names(integers)) out.state.integers[k] = f.read_attr_i64(integers, k);
   for (const auto& k : f.attr_names(strings)) out.state.strings[k] = f.read_attr_string(strings, k);
-  out.meta = io_detail::read_particle_file(f, ps, true);
+  out.meta = io_detail::read_particle_file(f, ps, true, &out.defaulted);
   return out;
 }
 

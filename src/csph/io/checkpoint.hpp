@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "csph/io/snapshot.hpp"
 
@@ -29,12 +30,24 @@ void write_checkpoint(const std::string& path, const ParticleStore& ps, const Sn
 struct LoadedCheckpoint {
   SnapshotMeta meta;
   CheckpointState state;
+  std::vector<int> defaulted;  // enabled fields the file lacked, filled by checkpoint_default
 };
 
 // Reads a checkpoint into `ps`: resize_owned to the stored count, enables the on-demand fields
 // present in the file and fills every field it holds. Throws InputError if the file is missing,
 // unreadable, not a csph checkpoint, or lacks an evolved or rate field that is always present (or
-// already enabled in `ps`).
+// already enabled in `ps`) and has no checkpoint_default (snapshot.hpp).
 LoadedCheckpoint read_checkpoint(const std::string& path, ParticleStore& ps);
+
+// A restart's checks of what read_checkpoint loaded, as strict as a deck's (checkpoint_check.cpp):
+// /materials/names equals the deck's `materials`; per particle an id >= 0 and unique, a material
+// id in [0, materials.size()), every floating-point value finite, mass, density and smoothing
+// length > 0; the time (root attribute, equal to /state/scalars/time) finite, >= 0 and before
+// `t_end`; the step >= 0 (equal to /state/integers/step); every state scalar finite, every state
+// integer >= 0, dt > 0. Throws InputError naming `path`, the dataset or attribute and, for a
+// particle, its index and id.
+void validate_checkpoint(const std::string& path, const ParticleStore& ps,
+                         const LoadedCheckpoint& ck, const std::vector<std::string>& materials,
+                         double t_end);
 
 }  // namespace csph

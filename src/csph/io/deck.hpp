@@ -34,4 +34,9 @@ SimulationConfig parse_deck(std::string_view text, const std::string& source_nam
 // "--set a.b.c=VALUE", so that errors name it. Throws InputError on malformed input.
 void apply_set(toml::table& root, const std::string& assignment);
 
+// Throws InputError naming the key unless a --set argument may apply to a restart: run.*,
+// output.* and meta.* keys; the other sections (materials, bodies, boundaries, energy_sources,
+// probes, detonators, model, packing) made the state the checkpoint holds.
+void check_restart_set(const std::string& assignment);
+
 }  // namespace csph

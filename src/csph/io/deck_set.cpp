@@ -33,6 +33,17 @@ std::optional<toml::table> parse_value(const std::string& text, const std::strin
 
 }  // namespace
 
+void check_restart_set(const std::string& assignment) {
+  const std::string key = trim(std::string_view(assignment).substr(0, assignment.find('=')));
+  const std::string top = key.substr(0, key.find('.'));
+  if (top == "run" || top == "output" || top == "meta") return;
+  throw InputError(fmt::format(
+      "--set {}: '{}' cannot change on restart: the particles, materials and state come from the "
+      "checkpoint, made by the stored deck's [{}]; a restart takes run.*, output.* and meta.* keys "
+      "only",
+      assignment, key, top));
+}
+
 void apply_set(toml::table& root, const std::string& assignment) {
   auto bad = [&](const std::string& msg) -> InputError {
     return InputError(fmt::format("--set {}: {}", assignment, msg));

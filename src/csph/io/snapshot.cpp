@@ -1,5 +1,6 @@
 #include "csph/io/snapshot.hpp"
 
+#include <algorithm>
 #include <type_traits>
 
 #include "csph/io/hdf5_file.hpp"
@@ -35,12 +36,15 @@ const char* kind_name(FileKind kind) {
 bool writes_field(int k, FileKind kind) {
   const FieldSpec& s = kFieldTable[k];
   if (s.output) return true;
-  // strain_rate is scratch, but the strength models' predicted-state returns read it (the last
-  // evaluation's, E66, E100) before the gradients pass recomputes it: a restart needs it to
-  // continue bitwise. Optional on reading, so older checkpoints still load.
-  if (kind == FileKind::checkpoint && k == F::strain_rate.index) return true;
-  return kind == FileKind::checkpoint &&
-         (s.role == Role::evolved || s.role == Role::rate || s.role == Role::list);
+  return kind == FileKind::checkpoint && (s.role == Role::evolved || s.role == Role::rate ||
+                                          s.role == Role::list || s.role == Role::carried);
+}
+
+std::optional<double> checkpoint_default(int k) {
+  // Evolved fields that checkpoints did not always hold. -1 is each one's "none" value: no
+  // arrival recorded yet, no lighting time (the particle burns by its own model).
+  if (k == F::reaction_time.index || k == F::lighting_time.index) return -1.0;
+  return std::nullopt;
 }
 
 void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMeta& meta,
@@ -74,7 +78,8 @@ void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMet
   f.write_strings(materials, "names", meta.material_names);
 }
 
-SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint) {
+SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint,
+                                std::vector<int>* defaulted) {
   if (!f.has_attr(f.root(), "csph_file")) f.fail("not a csph snapshot or checkpoint");
   const std::string file_kind = f.read_attr_string(f.root(), "csph_file");
   if (as_checkpoint && file_kind != "checkpoint")
@@ -96,19 +101,24 @@ SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_ch
   // First pass: check every dataset, enable on-demand fields the file holds, so that the store
   // is only resized once everything is known to be readable.
   std::vector<bool> present(kFieldCount, false);
+  std::vector<int> fill;  // enabled fields the checkpoint lacks that take their default
   for (int k = 0; k < kFieldCount; ++k) {
     const FieldSpec& s = kFieldTable[k];
     const std::string name(s.name);
     const h5::DatasetInfo info = f.dataset_info(particles, name);
     if (!info.exists) {
       const bool required = s.role == Role::evolved || s.role == Role::rate;
-      if (as_checkpoint && required && ps.enabled(k))
-        f.fail("checkpoint lacks required field '" + name + "'");
+      if (as_checkpoint && required && ps.enabled(k)) {
+        if (!checkpoint_default(k)) f.fail("checkpoint lacks required field '" + name + "'");
+        fill.push_back(k);
+      }
       continue;
     }
     const bool want_float = elem_of(s.type) == h5::Elem::f64;
-    if (want_float ? !info.is_float : !info.is_integer)
-      f.fail("field '" + name + "' has the wrong element type");
+    const std::size_t want_size = s.type == FieldType::i32 ? 4 : 8;
+    if ((want_float ? !info.is_float : !info.is_integer) || info.type_size != want_size)
+      f.fail("field '" + name + "' has the wrong element type (want " +
+             (want_float ? "float" : "integer") + " of " + std::to_string(want_size) + " bytes)");
     const int c = components(s.type);
     const std::vector<std::uint64_t> dims =
         c == 1 ? std::vector<std::uint64_t>{std::uint64_t(n)}
@@ -123,6 +133,11 @@ SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_ch
     if (present[k]) ps.enable(k);
   ps.resize_owned(0);  // so that fields the file lacks are zero, not left-over values
   ps.resize_owned(static_cast<std::size_t>(n));
+  for (int k : fill) {
+    double* v = static_cast<double*>(ps.data(k));
+    std::fill(v, v + n * components(kFieldTable[k].type), *checkpoint_default(k));
+  }
+  if (defaulted) defaulted->insert(defaulted->end(), fill.begin(), fill.end());
   const h5::RowSlab slab = h5::RowSlab::serial(static_cast<std::uint64_t>(n));
   for (int k = 0; k < kFieldCount; ++k) {
     if (!present[k]) continue;

@@ -11,6 +11,7 @@
 //   /materials/names material names, index = material id (variable-length UTF-8 strings)
 // Only owned particles [0, n_owned) are written; ghosts never are.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,13 +49,21 @@ inline constexpr std::int64_t kFormatVersion = 1;
 // output plus every evolved, rate and list field for checkpoints.
 bool writes_field(int k, FileKind kind);
 
+// The value an evolved field takes when a checkpoint lacks it, for fields added after
+// checkpoints existed (reaction_time, lighting_time: -1); none for the others, which a
+// checkpoint must hold when they are enabled.
+std::optional<double> checkpoint_default(int k);
+
 // Root attributes, /particles and /materials into an open file.
 void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMeta& meta,
                          FileKind kind);
 
 // Reads the root attributes, /particles and /materials. With `as_checkpoint`, the file must be a
-// checkpoint and hold every evolved and rate field that is always present or enabled in `ps`.
-SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint);
+// checkpoint and hold every evolved and rate field that is always present or enabled in `ps`,
+// except those with a checkpoint_default: they are filled with it, and their indices appended to
+// `defaulted` (if given).
+SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint,
+                                std::vector<int>* defaulted = nullptr);
 
 }  // namespace io_detail
 }  // namespace csph

@@ -18,8 +18,10 @@ enum class FieldType : std::uint8_t { f64, vec3, sym6, i64, i32 };
 // evolved: state integrated in time (in checkpoints). rate: time derivatives the integrator reuses
 // across a step boundary (in checkpoints). derived: recomputed from evolved state. scratch: lives
 // within a step only. list: neighbour-list build state carried across steps (in checkpoints, so
-// that a restart continues with the same list; optional when a checkpoint is read).
-enum class Role : std::uint8_t { evolved, rate, derived, scratch, list };
+// that a restart continues with the same list; optional when a checkpoint is read). carried:
+// scratch that the next step reads before recomputing it (in checkpoints, so that a restart
+// continues bitwise; optional when a checkpoint is read).
+enum class Role : std::uint8_t { evolved, rate, derived, scratch, list, carried };
 
 // Which particles carry the field: all of them, or only those whose material asks for it.
 enum class Presence : std::uint8_t { always, on_demand };
@@ -85,7 +87,7 @@ inline constexpr FieldSpec table[] = {
   {"deviatoric_stress_rate", "GPa/us", sym6, rate,  on_demand, false, false, plain, "Jaumann rate dS/dt of the deviatoric stress (strength models)"},
   {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, plain, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
   {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, plain, "corrected SPH gradient of p (reconstruction)"},
-  {"strain_rate",         "1/us",   sym6, scratch, always,    true,  false, plain, "sym(grad v), corrected SPH gradient (reconstruction, strength)"},
+  {"strain_rate",         "1/us",   sym6, carried, always,    true,  false, plain, "sym(grad v), corrected SPH gradient (reconstruction, strength); the strength models' predicted-state returns read the last evaluation's (E66, E100)"},
   {"spin",                "1/us",   vec3, scratch, on_demand, true,  false, axial, "axial vector of skew(grad v) (Jaumann rate; strength models only)"},
   {"signal_speed",        "km/s",   f64,  scratch, always,    false, false, plain, "largest pair signal speed, for the time-step vote"},
   {"velocity_half",       "km/s",   vec3, scratch, always,    false, false, plain, "v at the half step (integrator)"},

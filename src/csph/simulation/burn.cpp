@@ -156,14 +156,30 @@ std::string Simulation::detonator_state() const {
   return s;
 }
 
+// One line per detonator of the deck: radius used, spacing, particles lit, fired (0/1) and the
+// booster's particle count (absent before boosters existed: 0).
 void Simulation::load_detonator_state(const std::string& s) {
   det_records_.assign(cfg_.detonators.size(), {});
   std::istringstream in(s);
-  for (auto& r : det_records_) {
-    int f = 0;
-    if (!(in >> r.radius_used >> r.spacing >> r.particles >> f >> r.booster_particles)) break;
-    r.fired = f != 0;
+  std::string line;
+  for (std::size_t k = 0; k < det_records_.size(); ++k) {
+    auto& r = det_records_[k];
+    if (!std::getline(in, line))
+      throw InputError(
+          fmt::format("{} lines for the deck's {} detonators", k, det_records_.size()));
+    std::istringstream l(line);
+    int f = -1;
+    bool ok = static_cast<bool>(l >> r.radius_used >> r.spacing >> r.particles >> f);
+    if (ok && !(l >> std::ws).eof())
+      ok = static_cast<bool>(l >> r.booster_particles) && (l >> std::ws).eof();
+    if (!ok) throw InputError(fmt::format("detonator {}: '{}' is not 4 or 5 numbers", k, line));
+    if (!std::isfinite(r.radius_used) || r.radius_used < 0 || !std::isfinite(r.spacing) ||
+        r.spacing < 0 || r.particles < 0 || r.booster_particles < 0 || (f != 0 && f != 1))
+      throw InputError(fmt::format("detonator {}: '{}' is out of range", k, line));
+    r.fired = f == 1;
   }
+  if (!(in >> std::ws).eof())
+    throw InputError(fmt::format("more lines than the deck's {} detonators", det_records_.size()));
 }
 
 }  // namespace csph

@@ -99,6 +99,8 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
     return;
   }
   log(fmt::format("restart from {} at t = {} us, step {}", last_checkpoint_, t_, step_));
+  for (const auto& l : pending_log_) log(l);
+  pending_log_.clear();
   const int ck_threads = checkpoint_threads(last_checkpoint_);
   if (ck_threads > 0 && ck_threads != omp_get_max_threads()) {
     const std::string note = fmt::format(
@@ -166,6 +168,35 @@ void Simulation::write_checkpoint_file(const std::string& path) {
 
 void Simulation::initialize_from_checkpoint(const std::string& path) {
   LoadedCheckpoint ck = read_checkpoint(path, ps_);
+  std::vector<std::string> names;
+  for (const auto& m : cfg_.materials) names.push_back(m.def.name);
+  validate_checkpoint(path, ps_, ck, names, cfg_.run.t_end);
+  for (int k : ck.defaulted) {
+    const std::string_view name = kFieldTable[k].name;
+    // Without lighting times a programmed burn would never burn: no default for it.
+    for (std::size_t m = 0; m < programmed_.size(); ++m)
+      if (programmed_[m] && k == F::lighting_time.index)
+        throw InputError(fmt::format(
+            "{}: checkpoint lacks dataset /particles/{}, which the programmed burn of material "
+            "'{}' needs",
+            path, name, cfg_.materials[m].def.name));
+    const std::string note = fmt::format(
+        "note: {} lacks /particles/{} (an older checkpoint): every particle starts "
+        "with {} (docs/architecture.md section 8)",
+        path, name, *io_detail::checkpoint_default(k));
+    fmt::print(stderr, "{}\n", note);
+    log(note);
+  }
+  // The state strings are parsed strictly; their errors name the file and the entry.
+  auto parse = [&](const char* key, const auto& load) {
+    const auto it = ck.state.strings.find(key);
+    if (it == ck.state.strings.end()) return;
+    try {
+      load(it->second);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: /state/strings/{}: {}", path, key, e.what()));
+    }
+  };
   const auto& s = ck.state.scalars;
   const auto& n = ck.state.integers;
   auto S = [&](const char* k) {
@@ -213,12 +244,10 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   for (const auto& m : materials_)
     for (int f : m->required_fields()) ps_.enable(f);
   init_probes();
-  if (auto it = ck.state.strings.find("probes"); it != ck.state.strings.end())
-    probes_.load_state(it->second);
+  parse("probes", [&](const std::string& s) { probes_.load_state(s); });
   vote_.dt = dt_;
   det_records_.assign(cfg_.detonators.size(), {});
-  if (auto it = ck.state.strings.find("detonators"); it != ck.state.strings.end())
-    load_detonator_state(it->second);
+  parse("detonators", [&](const std::string& s) { load_detonator_state(s); });
   if (auto it = ck.state.strings.find("vote_limiter"); it != ck.state.strings.end())
     vote_.limiter = it->second;
   // Same list as the writing run; a checkpoint without build state forces a rebuild.
