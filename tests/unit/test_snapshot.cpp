@@ -346,7 +346,8 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   for (int k = 0; k < kFieldCount; ++k) {
     const FieldSpec& s = kFieldTable[k];
     if (!ps.enabled(k) ||
-        !(s.role == Role::evolved || s.role == Role::rate || s.role == Role::list || s.output))
+        !(s.role == Role::evolved || s.role == Role::rate || s.role == Role::list ||
+          s.role == Role::carried || s.output))
       continue;
     ASSERT_TRUE(back.enabled(k)) << s.name;
     EXPECT_EQ(0, std::memcmp(back.data(k), ps.data(k), n * element_bytes(s.type))) << s.name;
@@ -387,6 +388,48 @@ TEST(Checkpoint, BadFilesThrowInputError) {
   expect_input_error([&] { read_checkpoint(other, ps); }, other);
   expect_input_error([&] { read_snapshot(other, ps); }, "not a csph snapshot");
   EXPECT_EQ(ps.size(), 0u);
+}
+
+TEST(Checkpoint, CarriedFieldsOnlyInCheckpoints) {
+  // strain_rate (role carried) goes into checkpoints, not snapshots; the file table says so.
+  EXPECT_TRUE(io_detail::writes_field(F::strain_rate.index, io_detail::FileKind::checkpoint));
+  EXPECT_FALSE(io_detail::writes_field(F::strain_rate.index, io_detail::FileKind::snapshot));
+  EXPECT_FALSE(io_detail::writes_field(F::pressure_gradient.index, io_detail::FileKind::checkpoint));
+  TmpDir dir;
+  const std::string ck = dir / "ckpt.h5", snap = dir / "snap.h5";
+  write_checkpoint(ck, make_store(10), make_meta(), CheckpointState{});
+  write_snapshot(snap, make_store(10), make_meta());
+  const hid_t fc = H5Fopen(ck.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t fs_ = H5Fopen(snap.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GT(H5Lexists(fc, "/particles/strain_rate", H5P_DEFAULT), 0);
+  EXPECT_EQ(H5Lexists(fs_, "/particles/strain_rate", H5P_DEFAULT), 0);
+  H5Fclose(fc);
+  H5Fclose(fs_);
+}
+
+TEST(Checkpoint, OlderExplosiveFieldsTakeTheirDefault) {
+  TmpDir dir;
+  const std::string path = dir / "ckpt_old_he.h5";
+  ParticleStore he = make_store(12);
+  for (const FieldRef<double> f : {F::reaction_time, F::lighting_time}) {
+    he.enable(f.index);
+    std::ranges::fill(he[f], 0.25);
+  }
+  write_checkpoint(path, he, make_meta(), CheckpointState{});
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(H5Ldelete(f, "/particles/reaction_time", H5P_DEFAULT), 0);
+  ASSERT_GE(H5Ldelete(f, "/particles/lighting_time", H5P_DEFAULT), 0);
+  H5Fclose(f);
+  ParticleStore back;
+  back.enable(F::reaction_time.index);
+  back.enable(F::lighting_time.index);
+  const LoadedCheckpoint c = read_checkpoint(path, back);
+  ASSERT_EQ(back.n_owned(), 12u);
+  for (const FieldRef<double> fr : {F::reaction_time, F::lighting_time})
+    for (double v : back[fr]) EXPECT_EQ(v, -1.0) << kFieldTable[fr.index].name;
+  EXPECT_EQ(c.defaulted, (std::vector<int>{F::lighting_time.index, F::reaction_time.index}));
+  // A field without a default is still required.
+  EXPECT_FALSE(io_detail::checkpoint_default(F::specific_energy.index).has_value());
 }
 
 TEST(Checkpoint, MissingRequiredFieldThrowsInputError) {
