@@ -29,6 +29,12 @@ csph_integration_test(analyze unit 300)
 csph_integration_test(bad_input unit 120)
 csph_integration_test(failure unit 120)
 csph_integration_test(io_failure unit 120)
+# Fault injection for io_failure: write/pwrite/fsync of chosen files fail with EIO (LD_PRELOAD).
+add_library(csph_fault_shim MODULE fault_shim.cpp)
+target_link_libraries(csph_fault_shim PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(csph_unit_tests csph_fault_shim)
+set_property(TEST integration_io_failure APPEND PROPERTY ENVIRONMENT
+             "CSPH_FAULT_SHIM=$<TARGET_FILE:csph_fault_shim>")
 csph_integration_test(outputs unit 120)
 csph_integration_test(restart unit 300)
 csph_integration_test(restart_solid unit 300)

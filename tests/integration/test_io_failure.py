@@ -7,6 +7,9 @@ the checkpoint size, SIGXFSZ left at its default (csph ignores it, so that the w
   F: a fresh run fails at its first checkpoint ("no checkpoint written");
   R: a restart fails at its first checkpoint and names the checkpoint it started from as the last
      good one, which is left byte for byte as it was and restarts to completion without the limit.
+EIO (fault injection by LD_PRELOAD of fault_shim.cpp; skipped in a sanitizer build):
+  E: a restart whose checkpoint writes fail: as R;
+  Y: a snapshot whose fsync fails: exit 2, the file is not renamed into place.
 ENOSPC (only where a tmpfs can be mounted, i.e. as root; skipped otherwise): a tiny tmpfs as the
 run directory:
   S: 64 kB: the initial snapshot does not fit;
@@ -96,6 +99,37 @@ ctx.expect_rc(r, 0, "R: the kept checkpoint restarts to completion without the l
 last = it.files(A, "snapshots")[-1]
 d = it.h5_datasets_equal(os.path.join(A, "snapshots", last), os.path.join(R, "snapshots", last))
 ctx.check(not d, f"R: its {last} equals the reference run's", "; ".join(d))
+
+# EIO (fault injection, tests/integration/fault_shim.cpp via LD_PRELOAD): every write to a new
+# checkpoint fails (E), or only the sync of the first snapshot (Y: a write error the kernel
+# reports late).
+shim = os.environ.get("CSPH_FAULT_SHIM", "")
+if not os.path.isfile(shim):
+    print("skipped: EIO checks (CSPH_FAULT_SHIM is not built)")
+else:
+    def run_faulty(args, **env):
+        e = dict(os.environ, LD_PRELOAD=shim, **env)
+        return subprocess.run([ctx.csph] + args, capture_output=True, text=True, timeout=120,
+                              cwd=ctx.work, env=e)
+    E = ctx.path("E")
+    os.makedirs(os.path.join(E, "checkpoints"))
+    ck_e = os.path.join(E, "checkpoints", ckpts[0])
+    shutil.copy(os.path.join(A, "checkpoints", ckpts[0]), ck_e)
+    r = run_faulty(["restart", ck_e, "--threads", "2"], CSPH_FAULT_PATH=E + "/checkpoints/ckpt_")
+    if "does not come first" in r.stderr:  # a sanitizer build: ASan refuses a preloaded library
+        print("skipped: EIO checks (sanitizer build)")
+    else:
+        failed_cleanly(r, E, "E (EIO on a checkpoint)", "Input/output error")
+        ctx.check(f"last checkpoint: {ck_e}" in r.stderr, "E: names the checkpoint it started from")
+        with open(ck_e, "rb") as f:
+            ctx.check(f.read() == before, "E: that checkpoint is unchanged")
+        ctx.check(len(it.files(E, "snapshots")) >= 1, "E: the snapshots before the failure written")
+        Y = ctx.path("Y")
+        r = run_faulty(["run", deck, "-o", Y, "--threads", "2"], CSPH_FAULT_PATH=Y + "/snapshots/",
+                       CSPH_FAULT_SYNC_ONLY="1")
+        failed_cleanly(r, Y, "Y (EIO on fsync)", "cannot sync to disk (Input/output error)")
+        ctx.check(it.files(Y, "snapshots") == [], "Y: the unsynced snapshot is not renamed into place",
+                  f"{it.files(Y, 'snapshots')}")
 
 # ENOSPC on a tmpfs, where this process may mount one.
 M = ctx.path("tmpfs")

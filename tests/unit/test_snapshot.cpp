@@ -345,9 +345,8 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   int checked = 0;
   for (int k = 0; k < kFieldCount; ++k) {
     const FieldSpec& s = kFieldTable[k];
-    if (!ps.enabled(k) ||
-        !(s.role == Role::evolved || s.role == Role::rate || s.role == Role::list ||
-          s.role == Role::carried || s.output))
+    if (!ps.enabled(k) || !(s.role == Role::evolved || s.role == Role::rate ||
+                            s.role == Role::list || s.role == Role::carried || s.output))
       continue;
     ASSERT_TRUE(back.enabled(k)) << s.name;
     EXPECT_EQ(0, std::memcmp(back.data(k), ps.data(k), n * element_bytes(s.type))) << s.name;
@@ -394,7 +393,8 @@ TEST(Checkpoint, CarriedFieldsOnlyInCheckpoints) {
   // strain_rate (role carried) goes into checkpoints, not snapshots; the file table says so.
   EXPECT_TRUE(io_detail::writes_field(F::strain_rate.index, io_detail::FileKind::checkpoint));
   EXPECT_FALSE(io_detail::writes_field(F::strain_rate.index, io_detail::FileKind::snapshot));
-  EXPECT_FALSE(io_detail::writes_field(F::pressure_gradient.index, io_detail::FileKind::checkpoint));
+  EXPECT_FALSE(
+      io_detail::writes_field(F::pressure_gradient.index, io_detail::FileKind::checkpoint));
   TmpDir dir;
   const std::string ck = dir / "ckpt.h5", snap = dir / "snap.h5";
   write_checkpoint(ck, make_store(10), make_meta(), CheckpointState{});

@@ -69,9 +69,10 @@ void check_state(const std::string& path, const LoadedCheckpoint& ck, double t_e
   const double t = ck.meta.time;
   if (!std::isfinite(t) || t < 0)
     fail("attribute time", fmt::format("{} is not a finite time >= 0", t));
-  if (const auto it = ck.state.scalars.find("time"); it != ck.state.scalars.end() && it->second != t)
-    fail("/state/scalars/time", fmt::format("{} differs from the root attribute time {}",
-                                            it->second, t));
+  if (const auto it = ck.state.scalars.find("time");
+      it != ck.state.scalars.end() && it->second != t)
+    fail("/state/scalars/time",
+         fmt::format("{} differs from the root attribute time {}", it->second, t));
   if (!(t < t_end))
     fail("attribute time", fmt::format("the checkpoint's time {} us is not before run.t_end = {} "
                                        "us: nothing is left to run (a --set run.t_end must be "
@@ -87,7 +88,8 @@ void check_state(const std::string& path, const LoadedCheckpoint& ck, double t_e
   // Every integer of the state is a count or an index.
   for (const auto& [k, v] : ck.state.integers)
     if (v < 0) fail("/state/integers/" + k, fmt::format("{} is negative", v));
-  if (const auto it = ck.state.scalars.find("dt"); it != ck.state.scalars.end() && !(it->second > 0))
+  if (const auto it = ck.state.scalars.find("dt");
+      it != ck.state.scalars.end() && !(it->second > 0))
     fail("/state/scalars/dt", fmt::format("{} is not > 0", it->second));
 }
 
@@ -97,9 +99,9 @@ void validate_checkpoint(const std::string& path, const ParticleStore& ps,
                          const LoadedCheckpoint& ck, const std::vector<std::string>& materials,
                          double t_end) {
   if (ck.meta.material_names != materials)
-    throw InputError(fmt::format(
-        "{}: dataset /materials/names {} does not match the stored deck's materials {}", path,
-        list(ck.meta.material_names), list(materials)));
+    throw InputError(
+        fmt::format("{}: dataset /materials/names {} does not match the stored deck's materials {}",
+                    path, list(ck.meta.material_names), list(materials)));
   check_particles(path, ps, materials.size());
   check_state(path, ck, t_end);
 }

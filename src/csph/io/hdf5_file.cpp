@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -394,10 +396,13 @@ std::vector<std::string> File::read_strings(hid_t parent, const std::string& nam
 
 void replace_file(const std::string& tmp_path, const std::string& final_path) {
   // fsync before rename: after a crash the final name holds either the old or the new complete
-  // file, never a truncated one.
+  // file, never a truncated one. A failed sync (EIO, a delayed ENOSPC) fails the write.
   if (const int fd = ::open(tmp_path.c_str(), O_RDONLY); fd >= 0) {
-    ::fsync(fd);
+    const int rc = ::fsync(fd);
+    const int err = errno;
     ::close(fd);
+    if (rc != 0 && err != EINVAL)  // EINVAL: a file system without sync
+      throw RuntimeFailure(tmp_path + ": cannot sync to disk (" + std::strerror(err) + ")");
   }
   std::error_code ec;
   fs::rename(tmp_path, final_path, ec);

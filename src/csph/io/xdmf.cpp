@@ -1,6 +1,8 @@
 #include "csph/io/xdmf.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -124,11 +126,17 @@ void XdmfSeries::write() const {
     out << text;
     out.close();
     if (!out) {
+      const int err = errno;  // the failed write's, as the stream does not keep it
       fs::remove(tmp, ec);
-      throw RuntimeFailure(tmp + ": cannot write XDMF file");
+      throw RuntimeFailure(tmp + ": cannot write XDMF file (" + std::strerror(err) + ")");
     }
   }
-  h5::replace_file(tmp, path_);
+  try {
+    h5::replace_file(tmp, path_);
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
 }
 
 void XdmfSeries::load_existing(double up_to_time) {
