@@ -443,8 +443,4 @@ bool library_close() {
   return H5close() >= 0;
 }
 
-int unclosed_files() {
-  return g_unclosed.load();
-}
-
 }  // namespace csph::h5

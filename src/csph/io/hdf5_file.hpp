@@ -138,6 +138,5 @@ void replace_file(const std::string& tmp_path, const std::string& final_path);
 // and the process exits with it open (its temp file is already emptied and removed).
 void library_init();
 bool library_close();
-int unclosed_files();  // write files whose close failed in this process
 
 }  // namespace csph::h5
