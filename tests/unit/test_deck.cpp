@@ -313,7 +313,7 @@ TEST(DeckSet, OverridesAddsAndIndexes) {
 }
 
 TEST(DeckSet, BadSetIsRejected) {
-  expect_error(kBase, {"test.toml: --set run.cfl: run.cfl: must be in (0, 1], got 2"},
+  expect_error(kBase, {"test.toml: --set run.cfl=2: run.cfl: must be in (0, 1], got 2"},
                {"run.cfl=2"});
   expect_error(kBase, {"test.toml: --set run.cfll", "run.cfll: unknown key", "did you mean 'cfl'?"},
                {"run.cfll=0.2"});
@@ -326,6 +326,28 @@ TEST(DeckSet, BadSetIsRejected) {
   expect_error(kBase, {"test.toml: --set bodies.x=1", "expected an index"}, {"bodies.x=1"});
   expect_error(kBase, {"test.toml: --set run.cfl", "expected a number, got string"},
                {"run.cfl=abc"});
+  // An error in a table that --set created names the argument (it has no line).
+  expect_error(kBase,
+               {"test.toml: --set probes.0.every=2: probes.0.position: required 3-vector is "
+                "missing"},
+               {"probes.0.every=2"});
+}
+
+TEST(DeckSet, RestartTakesRunOutputAndMetaKeysOnly) {
+  for (const char* ok : {"run.t_end=2", "output.snapshot_every=0.1", "meta.title=x", "run=1"})
+    EXPECT_NO_THROW(check_restart_set(ok)) << ok;
+  for (const char* no : {"bodies.0.spacing=0.05", "materials.lead.rho0=11", "boundaries.0.offset=1",
+                         "energy_sources.0.energy=1", "probes.0.every=1", "detonators.0.time=1",
+                         "packing.relax_steps=3", "model.x=1"}) {
+    try {
+      check_restart_set(no);
+      ADD_FAILURE() << no << " accepted";
+    } catch (const InputError& e) {
+      const std::string key = std::string(no).substr(0, std::string(no).find('='));
+      EXPECT_HAS(std::string(e.what()),
+                 "--set " + std::string(no) + ": '" + key + "' cannot change on restart");
+    }
+  }
 }
 
 TEST(DeckSet, ApplySetDirectly) {
@@ -336,7 +358,10 @@ TEST(DeckSet, ApplySetDirectly) {
   EXPECT_EQ(t["a"]["b"]["c"].value<double>(), 1.5);
   EXPECT_EQ(t["a"]["list"][0]["x"].value<std::string>(), "s");
   EXPECT_EQ(t["a"]["list"][1]["x"].value<std::string>(), "bare words");
-  EXPECT_EQ(t["a"]["b"]["c"].node()->source().path->c_str(), std::string("--set a.b.c"));
+  EXPECT_EQ(t["a"]["b"]["c"].node()->source().path->c_str(), std::string("--set a.b.c=1.5"));
+  // A table the path creates is located by the argument that created it.
+  EXPECT_EQ(t["a"]["list"][1].node()->source().path->c_str(),
+            std::string("--set a.list.1.x=bare words"));
   EXPECT_THROW(apply_set(t, "=1"), InputError);
   EXPECT_THROW(apply_set(t, "a.list.5.x=1"), InputError);
 }

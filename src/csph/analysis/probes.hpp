@@ -24,6 +24,7 @@ struct ProbeDef {
   int material = -1;
   Vec3 normal{1, 0, 0};
   double radius = 1e300;
+  std::string where;  // the deck's "FILE:LINE:COL: probes.N", for messages
 };
 
 // Ids of the interface layer of `d` in `ps` (sorted); empty if no particle qualifies.
@@ -37,7 +38,8 @@ class ProbeSet {
   std::string header() const;
   // Appends one row if any probe is due at time t (force: always).
   void sample(double t, const ParticleStore& ps, std::ostream& out, bool force = false);
-  // Tracked ids and last sample times, for checkpoints.
+  // Tracked ids and last sample times, for checkpoints. load_state parses strictly (one entry
+  // per probe of init(), nothing after) and throws InputError naming the probe.
   std::string save_state() const;
   void load_state(const std::string& s);
 

@@ -33,6 +33,17 @@ std::optional<toml::table> parse_value(const std::string& text, const std::strin
 
 }  // namespace
 
+void check_restart_set(const std::string& assignment) {
+  const std::string key = trim(std::string_view(assignment).substr(0, assignment.find('=')));
+  const std::string top = key.substr(0, key.find('.'));
+  if (top == "run" || top == "output" || top == "meta") return;
+  throw InputError(fmt::format(
+      "--set {}: '{}' cannot change on restart: the particles, materials and state come from the "
+      "checkpoint, made by the stored deck's [{}]; a restart takes run.*, output.* and meta.* keys "
+      "only",
+      assignment, key, top));
+}
+
 void apply_set(toml::table& root, const std::string& assignment) {
   auto bad = [&](const std::string& msg) -> InputError {
     return InputError(fmt::format("--set {}: {}", assignment, msg));
@@ -70,11 +81,14 @@ void apply_set(toml::table& root, const std::string& assignment) {
       --depth;
   }
 
-  const std::string src = "--set " + key;
+  // Values and the tables and arrays the path creates are located by the whole argument.
+  const std::string src = "--set " + key + "=" + text;
   std::optional<toml::table> doc = parse_value(text, src);
   if (!doc) doc = parse_value(deck::toml_quote(text), src);  // a bare string
   if (!doc) throw bad("value is not valid UTF-8 text");
   toml::node& value = *doc->get("v");
+  auto fresh_table = [&] { return std::move(*parse_value("{}", src)->get_as<toml::table>("v")); };
+  auto fresh_array = [&] { return std::move(*parse_value("[]", src)->get_as<toml::array>("v")); };
 
   toml::node* cur = &root;
   std::string walked;
@@ -92,9 +106,9 @@ void apply_set(toml::table& root, const std::string& assignment) {
       toml::node* child = t->get(seg);
       if (!child) {
         if (next_is_index)
-          t->insert_or_assign(seg, toml::array{});
+          t->insert_or_assign(seg, fresh_array());
         else
-          t->insert_or_assign(seg, toml::table{});
+          t->insert_or_assign(seg, fresh_table());
         child = t->get(seg);
       }
       cur = child;
@@ -114,9 +128,9 @@ void apply_set(toml::table& root, const std::string& assignment) {
       }
       if (idx == a->size()) {
         if (next_is_index)
-          a->push_back(toml::array{});
+          a->push_back(fresh_array());
         else
-          a->push_back(toml::table{});
+          a->push_back(fresh_table());
       }
       cur = a->get(idx);
     } else {
