@@ -9,9 +9,12 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <new>
 
 #include "csph/analysis/analyze_run.hpp"
+#include "csph/core/interrupt.hpp"
 #include "csph/io/deck.hpp"
 #include "csph/materials/eos.hpp"
 #include "csph/materials/library.hpp"
@@ -19,6 +22,7 @@
 #include "csph/parallel/comm.hpp"
 #include "csph/setup/estimate.hpp"
 #include "csph/simulation/packing_report.hpp"
+#include "csph/simulation/run_dir.hpp"
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
 #include "sweep.hpp"
@@ -147,6 +151,71 @@ std::string restart_dir(const std::string& ckpt) {
   return parent.parent_path().string();
 }
 
+// Before a long run: the outputs' size (E141) against the free space, a warning only (the
+// estimate assumes every file holds every field of every particle).
+void warn_free_space(const SimulationConfig& cfg, const Simulation& sim, const std::string& out) {
+  const double need =
+      estimate_output_bytes(cfg, static_cast<double>(sim.particles().n_owned()),
+                            static_cast<double>(sim.particles().bytes_per_particle()));
+  const double have = free_bytes(out);
+  if (have >= 0 && need > have && par::Comm::world().root())
+    fmt::print(stderr,
+               "warning: the run's snapshots and checkpoints need about {:.3g} GB (E141), the file "
+               "system of '{}' has {:.3g} GB free\n",
+               need / 1e9, out, have / 1e9);
+}
+
+std::string out_of_memory(const char* phase, const SimulationConfig* cfg) {
+  if (cfg == nullptr) return fmt::format("out of memory while {}", phase);
+  const double n = particle_estimate(*cfg);
+  return fmt::format(
+      "out of memory while {}: the bodies make about {:.3g} particles, needing about {:.3g} GiB "
+      "(700 B/particle); {:.1f} GiB available. Increase the spacing or use a larger machine.",
+      phase, n, n * 700.0 / 1073741824.0,
+      static_cast<double>(available_memory_bytes()) / 1073741824.0);
+}
+
+// A fresh run or a restart into out: the directory's lock (held until the process ends), the
+// earlier run's outputs cleared for a fresh run, the setup interruptible (exit 3 with log.txt and
+// summary.json "interrupted").
+int run_in_dir(Simulation& sim, const std::string& out, bool fresh, const char*& phase,
+               const std::function<void()>& init);
+
+int run_or_restart(Simulation& sim, const std::string& out, bool fresh,
+                   const std::function<void()>& init) {
+  const char* phase = "taking the run directory";
+  try {
+    return run_in_dir(sim, out, fresh, phase, init);
+  } catch (const std::bad_alloc&) {
+    throw RuntimeFailure(out_of_memory(phase, &sim.config()));
+  }
+}
+
+int run_in_dir(Simulation& sim, const std::string& out, bool fresh, const char*& phase,
+               const std::function<void()>& init) {
+  const RunDirLock lock = RunDirLock::acquire(out);
+  if (fresh) clear_run_outputs(out);
+  phase = "setting up the particles";
+  try {
+    init();
+  } catch (const RuntimeFailure& e) {
+    if (fresh) sim.record_failure_at_start(out, e.what());
+    throw;
+  } catch (const Interrupted& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    try {
+      sim.record_interrupt_at_start(out, e.what());
+    } catch (const std::exception& w) {
+      fmt::print(stderr, "error: {}\n", w.what());
+      return 2;
+    }
+    return 3;
+  }
+  warn_free_space(sim.config(), sim, out);
+  phase = "running the steps";
+  return status_code(sim.run(out));
+}
+
 }  // namespace
 
 int cli_main(int argc, char** argv) {
@@ -217,6 +286,8 @@ int cli_main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
 
+  const char* phase = "reading the deck";
+  const InterruptGuard interrupts;  // from here on a signal gives exit 3
   try {
     if (app.got_subcommand("materials")) {
       print_materials();
@@ -261,13 +332,7 @@ int cli_main(int argc, char** argv) {
       if (out.empty()) out = (fs::path("runs") / fs::path(deck).stem()).string();
       check_output_dir(out);
       Simulation sim(std::move(cfg));
-      try {
-        sim.initialize();
-      } catch (const RuntimeFailure& e) {
-        sim.record_failure_at_start(out, e.what());
-        throw;
-      }
-      return status_code(sim.run(out));
+      return run_or_restart(sim, out, true, [&] { sim.initialize(); });
     }
     if (app.got_subcommand("restart")) {
       if (!fs::is_regular_file(ckpt))
@@ -278,14 +343,19 @@ int cli_main(int argc, char** argv) {
       if (out.empty()) out = restart_dir(ckpt);
       check_output_dir(out);
       Simulation sim(std::move(cfg));
-      sim.initialize_from_checkpoint(ckpt);
-      return status_code(sim.run(out));
+      return run_or_restart(sim, out, false, [&] { sim.initialize_from_checkpoint(ckpt); });
     }
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;
   } catch (const RuntimeFailure& e) {
     fmt::print(stderr, "runtime failure: {}\n", e.what());
+    return 2;
+  } catch (const Interrupted& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 3;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "runtime failure: {}\n", out_of_memory(phase, nullptr));
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());

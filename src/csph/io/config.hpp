@@ -27,6 +27,7 @@ struct RunSpec {
   double neighbor_skin = 0.1;            // Verlet skin, fraction of h
   double dt_initial = 0;                 // 0: from the CFL vote
   double dt_max = 1e30;                  // us
+  double dt_min = 0;                     // us: a vote below it stops the run (E140)
   double dt_growth = 1.25;               // dt_new <= dt_growth * dt_old
   double density_change = 0.05;          // |drho/rho| per step <= this
   long max_steps = 0;                    // 0: no limit

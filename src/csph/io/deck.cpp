@@ -53,11 +53,15 @@ void read_model(const Table& root, SimulationConfig& c) {
   c.model.symmetry = *planes;
 }
 
+// E140: the default time-step floor is t_end / kMaxStepsAtFloor.
+constexpr double kMaxStepsAtFloor = 1e10;
+
 void read_run(const Table& root, SimulationConfig& c) {
-  const Table t = root.table(
-      "run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction",
-              "continuity", "h_factor", "neighbor_skin", "dt_initial", "dt_max", "dt_growth",
-              "density_change", "max_steps", "threads", "escape_radius", "escape_center"});
+  const Table t =
+      root.table("run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction",
+                         "continuity", "h_factor", "neighbor_skin", "dt_initial", "dt_max",
+                         "dt_min", "dt_growth", "density_change", "max_steps", "threads",
+                         "escape_radius", "escape_center"});
   RunSpec& r = c.run;
   r.t_end = t.number("t_end", kPositive);
   r.cfl = t.number("cfl", r.cfl, Range{0.0, 1.0, true, false});
@@ -70,6 +74,8 @@ void read_run(const Table& root, SimulationConfig& c) {
   r.neighbor_skin = t.number("neighbor_skin", r.neighbor_skin, Range{0.0, 1.0});
   r.dt_initial = t.number("dt_initial", r.dt_initial, kNonNegative);
   r.dt_max = t.number("dt_max", r.dt_max, kPositive);
+  // E140: the floor below which the run would need more than kMaxStepsAtFloor steps.
+  r.dt_min = t.number("dt_min", r.t_end / kMaxStepsAtFloor, kPositive);
   r.dt_growth = t.number("dt_growth", r.dt_growth, Range{1.0, 2.0});
   r.density_change = t.number("density_change", r.density_change, Range{0.0, 0.5, true, false});
   r.max_steps = t.integer("max_steps", r.max_steps, 0, LONG_MAX);
@@ -79,6 +85,15 @@ void read_run(const Table& root, SimulationConfig& c) {
   if (r.dt_initial > r.dt_max)
     t.fail_at("dt_initial",
               fmt::format("must be <= run.dt_max = {}, got {}", r.dt_max, r.dt_initial));
+  if (r.dt_min >= r.t_end)
+    t.fail_at("dt_min", fmt::format("must be < run.t_end = {}, got {}", r.t_end, r.dt_min));
+  if (r.dt_max < r.dt_min)
+    t.fail_at("dt_max", fmt::format("must be >= run.dt_min = {} (every step would be below the "
+                                    "floor: more than t_end / dt_min steps), got {}",
+                                    r.dt_min, r.dt_max));
+  if (r.dt_initial > 0 && r.dt_initial < r.dt_min)
+    t.fail_at("dt_initial",
+              fmt::format("must be 0 or >= run.dt_min = {}, got {}", r.dt_min, r.dt_initial));
 }
 
 void read_output(const Table& root, SimulationConfig& c) {

@@ -62,6 +62,7 @@ std::string emit_resolved(const SimulationConfig& c) {
   kv(o, "neighbor_skin", num(r.neighbor_skin), "fraction of h");
   kv(o, "dt_initial", num(r.dt_initial), "us, 0: from the CFL vote");
   kv(o, "dt_max", num(r.dt_max), "us");
+  kv(o, "dt_min", num(r.dt_min), "us: a smaller step stops the run (E140)");
   kv(o, "dt_growth", num(r.dt_growth));
   kv(o, "density_change", num(r.density_change));
   kv(o, "max_steps", fmt::format("{}", r.max_steps), "0: no limit");

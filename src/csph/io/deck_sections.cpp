@@ -36,7 +36,8 @@ Vec3 unit_vector(const Table& t, std::string_view key, Vec3 v) {
   if (!(m > 0)) t.fail_at(key, "must be a nonzero vector");
   const double n = norm(v);
   if (std::isfinite(n) && std::abs(n - 1.0) <= 1e-14) return v;
-  const Vec3 w = (1.0 / m) * v;
+  // Divided, not multiplied by 1/m: 1/m overflows to inf for a denormal m (1e-320 gave NaN).
+  const Vec3 w{v.x / m, v.y / m, v.z / m};
   return (1.0 / norm(w)) * w;
 }
 

@@ -9,6 +9,8 @@
 #include <numeric>
 #include <queue>
 
+#include "csph/core/interrupt.hpp"
+
 namespace csph {
 namespace {
 
@@ -199,7 +201,8 @@ LightingResult lighting_times(std::span<const Vec3> x, std::span<const double> s
 
   // E96: Dijkstra over the particles, the virtual source inherited where visible.
   std::vector<std::uint8_t> done(n, 0);
-  while (!heap.empty()) {
+  for (std::size_t pops = 0; !heap.empty(); ++pops) {
+    if (pops % 65536 == 0) throw_if_interrupted("the lighting-time solve");
     const auto [t_i, iu] = heap.top();
     heap.pop();
     const std::size_t i = iu;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "csph/core/interrupt.hpp"
 #include "csph/neighbors/neighbor_list.hpp"
 #include "csph/particles/halo.hpp"
 #include "csph/physics/ghosts.hpp"
@@ -182,6 +183,7 @@ RelaxResult relax(std::span<const RelaxBody> bodies, std::span<const BoundarySpe
   rebuild();
   RelaxResult res;
   for (int it = 0; it < kMaxIterations; ++it) {
+    throw_if_interrupted("the packing relaxation");
     double worst = 0;
     for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, norm2(x[i] - xbuild[i]));
     if (4 * worst > skin * skin)

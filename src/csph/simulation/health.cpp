@@ -9,6 +9,9 @@
 //     owned particles. Pair terms between owned particles (and periodic images, whose mirrored
 //     terms go to the source) cancel in F, so F is the force of the symmetry-plane ghosts and
 //     J the momentum the walls delivered with the step's own trapezoidal kick.
+//   time-step floor (E140): a vote below run.dt_min stops the run with the limiting particle.
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "csph/simulation/simulation.hpp"
@@ -43,6 +46,17 @@ void Simulation::sample_energy_health() {
     double& me = min_energy_[static_cast<std::size_t>(mat[i])];
     me = std::min(me, e[i]);
   }
+}
+
+void Simulation::check_time_step() const {
+  if (vote_.dt >= cfg_.run.dt_min) return;  // also false for NaN
+  const std::string what =
+      fmt::format("time step {:.6g} us below run.dt_min = {:.6g} us (limiter {}, E140)", vote_.dt,
+                  cfg_.run.dt_min, vote_.limiter);
+  const auto id = ps_[F::id];
+  for (std::size_t i = 0; i < ps_.n_owned(); ++i)
+    if (static_cast<std::int64_t>(id[i]) == vote_.particle) fail_particle(i, what);
+  throw RuntimeFailure(fmt::format("{} at t = {:.6g} us, step {}", what, t_, step_));
 }
 
 Vec3 Simulation::boundary_force() const {

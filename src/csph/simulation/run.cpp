@@ -2,7 +2,9 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,6 +13,7 @@
 #include "csph/io/checkpoint.hpp"
 #include "csph/io/hdf5_file.hpp"
 #include "csph/io/snapshot.hpp"
+#include "csph/simulation/run_dir.hpp"
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
 
@@ -42,9 +45,13 @@ int checkpoint_threads(const std::string& path) {
 }  // namespace
 
 void Simulation::log(const std::string& line) {
-  if (log_.is_open())
+  if (log_.is_open()) {
     log_ << line << '\n' << std::flush;
-  else
+    if (!log_ && !log_failed_) {
+      log_failed_ = true;
+      fmt::print(stderr, "error: cannot write {}/log.txt ({})\n", out_dir_, std::strerror(errno));
+    }
+  } else
     pending_log_.push_back(line);  // before run() opens the log (e.g. detonators at t = 0)
 }
 
@@ -65,9 +72,13 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   xdmf_ = std::make_unique<XdmfSeries>((fs::path(dir) / "snapshots.xdmf").string());
   if (restarting) xdmf_->load_existing(t_);
   log_.open(fs::path(dir) / "log.txt", restarting ? std::ios::app : std::ios::trunc);
-  { std::ofstream(fs::path(dir) / "used_deck.toml") << cfg_.resolved_toml; }
+  if (!log_) throw RuntimeFailure(fmt::format("cannot open {}/log.txt for writing", dir));
+  write_text_file(fs::path(dir) / "used_deck.toml", cfg_.resolved_toml);
   const fs::path pcsv = fs::path(dir) / "probes.csv";
-  if (restarting) {
+  if (restarting && !probes_.empty() &&
+      cut_probes_csv(pcsv.string(), probes_csv_bytes_, probes_.header())) {
+    probes_csv_.open(pcsv, std::ios::app);  // exactly the rows up to the checkpoint
+  } else if (restarting) {
     // Keep the header and the rows up to the checkpoint time; later ones are recomputed. Rows
     // carry the time rounded to 9 digits, so compare with t rounded the same way.
     const double t_row = std::strtod(fmt::format("{:.9g}", t_).c_str(), nullptr);
@@ -154,7 +165,8 @@ void Simulation::write_checkpoint_file(const std::string& path) {
                  {"removed_count", removed_.count},
                  {"removed_escaped", removed_.escaped},
                  {"pairs_total", pairs_total_},
-                 {"threads", omp_get_max_threads()}};
+                 {"threads", omp_get_max_threads()},
+                 {"probes_csv_bytes", sync_probes_csv()}};
   st.strings = {{"probes", probes_.save_state()},
                 {"vote_limiter", vote_.limiter},
                 {"detonators", detonator_state()}};
@@ -210,6 +222,7 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   if (auto it = n.find("removed_escaped"); it != n.end()) removed_.escaped = it->second;
   pairs_total_ = I("pairs_total");
   I("threads");  // required; open_run_dir compares it with this run's thread count
+  if (auto it = n.find("probes_csv_bytes"); it != n.end()) probes_csv_bytes_ = it->second;
   for (const auto& m : materials_)
     for (int f : m->required_fields()) ps_.enable(f);
   init_probes();
@@ -235,6 +248,17 @@ double Simulation::next_output_time() const {
   if (o.snapshot_every > 0) t = std::min(t, next_every_);
   if (o.checkpoint_every > 0) t = std::min(t, next_ckpt_time_);
   return t;
+}
+
+std::int64_t Simulation::sync_probes_csv() {
+  if (!probes_csv_.is_open()) return -1;
+  const fs::path p = fs::path(out_dir_) / "probes.csv";
+  probes_csv_.flush();
+  if (!probes_csv_ || !fsync_path(p.string()))
+    throw RuntimeFailure(fmt::format("cannot write {} ({})", p.string(), std::strerror(errno)));
+  std::error_code ec;
+  const auto n = fs::file_size(p, ec);
+  return ec ? -1 : static_cast<std::int64_t>(n);
 }
 
 std::string read_deck_from_file(const std::string& h5_path) {

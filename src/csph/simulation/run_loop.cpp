@@ -5,13 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "csph/core/interrupt.hpp"
 #include "csph/simulation/packing_report.hpp"
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
@@ -21,38 +20,10 @@ namespace fs = std::filesystem;
 namespace csph {
 
 namespace {
-std::atomic<int> g_signal{0};
-extern "C" void csph_on_signal(int sig) {
-  g_signal.store(sig);
-}
-
-// SIGINT and SIGTERM set g_signal while run() is active; the loop then writes a checkpoint and
-// stops. The handler is one-shot (SA_RESETHAND): a second signal of the same kind takes the
-// default action, so a user can always stop the process at once.
-class SignalGuard {
- public:
-  SignalGuard() {
-    struct sigaction sa {};
-    sa.sa_handler = csph_on_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND | SA_RESTART;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
-
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
+  // lround of more than 2^63 s gave -9223372036854775808 s (dt = 1e-30).
+  if (s >= 1e7) return fmt::format("{:.3g} h", s / 3600);
   const long t = std::lround(s);
   if (t >= 3600) return fmt::format("{}h{:02}m", t / 3600, (t / 60) % 60);
   if (t >= 60) return fmt::format("{}m{:02}s", t / 60, t % 60);
@@ -90,8 +61,7 @@ const char* status_name(RunStatus s) {
 RunStatus Simulation::run(const std::string& out_dir) {
   const bool restarting = step_ > 0 || t_ > 0;
   open_run_dir(out_dir, restarting);
-  g_signal.store(0);
-  const SignalGuard signals;
+  const InterruptGuard signals;
   const auto& o = cfg_.output;
   const double t_end = cfg_.run.t_end;
   const double eps_t = 1e-12 * std::max(1.0, t_end);
@@ -130,6 +100,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
                               cfg_.run.max_steps, t_, last_checkpoint_);
         break;
       }
+      check_time_step();
       const double t_next = next_output_time();
       if (t_ + dt_ > t_next - eps_t) {
         dt_ = t_next - t_;
@@ -160,7 +131,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
       if (o.checkpoint_every_minutes > 0 &&
           now - last_ckpt_wall > 60.0 * o.checkpoint_every_minutes)
         ckpt = true;
-      const bool interrupted = g_signal.load() != 0 && !done;
+      const bool interrupted = interrupt_signal() != 0 && !done;
       if (ckpt && !done && !interrupted) checkpoint();
       if (now - last_progress >= o.progress_every_seconds || done || interrupted) {
         last_progress = now;
@@ -180,15 +151,22 @@ RunStatus Simulation::run(const std::string& out_dir) {
         checkpoint();
         status = RunStatus::interrupted;
         message = fmt::format("interrupted by signal {} at t = {:.6g} us (step {}); checkpoint {}",
-                              g_signal.load(), t_, step_, last_checkpoint_);
+                              interrupt_signal(), t_, step_, last_checkpoint_);
         break;
       }
     }
   } catch (const std::exception& e) {
     status = RunStatus::failed;
-    message = dynamic_cast<const RuntimeFailure*>(&e) != nullptr
-                  ? std::string(e.what())
-                  : fmt::format("internal error: {}", e.what());
+    if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr)
+      message = fmt::format(
+          "out of memory in step {} (t = {:.6g} us): {} particles, about {:.3g} GiB at 700 "
+          "B/particle, peak resident {:.3g} GiB",
+          step_ + 1, t_, ps_.n_owned(), static_cast<double>(ps_.n_owned()) * 700.0 / 1073741824.0,
+          static_cast<double>(peak_rss_bytes()) / 1073741824.0);
+    else
+      message = dynamic_cast<const RuntimeFailure*>(&e) != nullptr
+                    ? std::string(e.what())
+                    : fmt::format("internal error: {}", e.what());
     message += last_checkpoint_.empty() ? std::string(" (no checkpoint written)")
                                         : fmt::format(" (last checkpoint: {})", last_checkpoint_);
   }
@@ -198,10 +176,22 @@ RunStatus Simulation::run(const std::string& out_dir) {
     log(message);
     fmt::print(stderr, "{}{}\n", status == RunStatus::failed ? "runtime failure: " : "", message);
   }
+  if (log_failed_ && status != RunStatus::failed) {
+    status = RunStatus::failed;  // a run without its log is not a completed run
+    message = fmt::format("{}/log.txt could not be written{}", out_dir_,
+                          message.empty() ? std::string() : "; " + message);
+    fmt::print(stderr, "runtime failure: {}\n", message);
+  }
   log(fmt::format("finished: status {}, t = {:.6g} us, {} steps, {:.3g} s wall",
                   status_name(status), t_, step_, wall_run_));
   write_summary(status, message);
   return status;
+}
+
+void Simulation::record_interrupt_at_start(const std::string& out_dir, const std::string& message) {
+  open_run_dir(out_dir, step_ > 0 || t_ > 0);
+  log(message + " (before the first step: no checkpoint written)");
+  write_summary(RunStatus::interrupted, message);
 }
 
 void Simulation::record_failure_at_start(const std::string& out_dir, const std::string& message) {

@@ -37,6 +37,8 @@ class Simulation {
   // directory with log.txt, used_deck.toml and a summary.json of status "failed", and an
   // initial snapshot so the offending state can be looked at.
   void record_failure_at_start(const std::string& out_dir, const std::string& message);
+  // A signal during the setup: log.txt and a summary.json of status "interrupted".
+  void record_interrupt_at_start(const std::string& out_dir, const std::string& message);
 
   void step();  // one time step of length dt() (set_dt() shortens it to land on an output time)
   double dt() const { return dt_; }
@@ -71,9 +73,10 @@ class Simulation {
   void evaluate_rates();    // materials + halo + pair loop at the current state
   void check_state() const;
   // health.cpp: run-health figures of summary.json (docs/architecture.md, summary.json).
-  void sample_pair_health();    // closest listed pair over the local spacing, at a rebuild
-  void sample_energy_health();  // lowest specific energy per material, after a step
-  Vec3 boundary_force() const;  // sum m a over owned particles: the force of the symmetry ghosts
+  void sample_pair_health();     // closest listed pair over the local spacing, at a rebuild
+  void sample_energy_health();   // lowest specific energy per material, after a step
+  Vec3 boundary_force() const;   // sum m a over owned particles: the force of the symmetry ghosts
+  void check_time_step() const;  // E140: throws RuntimeFailure when the vote is below run.dt_min
   // Throws RuntimeFailure "WHAT at t = ..., particle id ..." with the particle's state.
   [[noreturn]] void fail_particle(std::size_t i, const std::string& what)
       const;  // throws RuntimeFailure with the particle's state
@@ -146,6 +149,9 @@ class Simulation {
   void log(const std::string& line);
   std::string out_dir_;
   std::ofstream log_, probes_csv_;
+  bool log_failed_ = false;             // a write to log.txt failed: the run ends "failed"
+  std::int64_t probes_csv_bytes_ = -1;  // probes.csv length at the restart's checkpoint
+  std::int64_t sync_probes_csv();       // flush + fsync; the file's length (-1: no file)
   std::unique_ptr<XdmfSeries> xdmf_;
   double wall_start_ = 0, wall_run_ = 0;
   std::int64_t particle_steps_ = 0;
