@@ -13,6 +13,7 @@ Run it again whenever the deck grammar grows.
 import argparse
 import os
 import random
+import resource
 import subprocess
 import sys
 import tempfile
@@ -95,8 +96,9 @@ def main():
     p.add_argument("--csph", required=True)
     p.add_argument("--count", type=int, default=1000)
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--timeout", type=float, default=120.0,
-                   help="seconds before a check counts as a hang (a deck of 10^6 particles fills them)")
+    p.add_argument("--timeout", type=float, default=600.0,
+                   help="wall seconds before a check counts as a hang (a deck of 10^6 "
+                   "particles takes ~10 CPU s to fill; a niced run waits for the CPU)")
     p.add_argument("--keep", default="", help="directory for failing mutants")
     a = p.parse_args()
     rng = random.Random(a.seed)
@@ -115,14 +117,17 @@ def main():
         cmd = [a.csph, "check", path]
         if rng.random() < 0.25:
             cmd += ["--set", rng.choice(SETS)]
-        t1 = time.time()
+        # CPU seconds, not wall: a niced fuzzer on a busy machine waits for the CPU.
+        t1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t1 = t1.ru_utime + t1.ru_stime
         try:
-            r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+            r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                timeout=a.timeout, cwd=work, env=env)
             rc = r.returncode
         except subprocess.TimeoutExpired:
             rc = "hang"
-        dt = time.time() - t1
+        t2 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        dt = t2.ru_utime + t2.ru_stime - t1
         slowest = max(slowest, dt)
         if dt > 10:
             slow += 1
@@ -137,10 +142,10 @@ def main():
         if (k + 1) % 1000 == 0:
             el = time.time() - t0
             print(f"{k + 1} mutants, {el:.0f} s, {(k + 1) / el:.1f}/s, exits {exits}, "
-                  f"{slow} over 10 s (slowest {slowest:.1f} s)", flush=True)
+                  f"{slow} over 10 CPU s (slowest {slowest:.1f} s)", flush=True)
     el = time.time() - t0
     print(f"done: {a.count} mutants in {el:.0f} s ({a.count / max(el, 1e-9):.1f}/s), "
-          f"exits {exits}, failures {failures}, {slow} over 10 s (slowest {slowest:.1f} s)")
+          f"exits {exits}, failures {failures}, {slow} over 10 CPU s (slowest {slowest:.1f})")
     return 1 if failures else 0
 
 

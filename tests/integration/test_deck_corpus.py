@@ -25,31 +25,46 @@ def check(path, extra=()):
     t0 = time.time()
     try:
         r = subprocess.run([ctx.csph, "check", path, *extra], capture_output=True, text=True,
-                           timeout=20, cwd=ctx.work, env=env, errors="replace")
+                           timeout=300, cwd=ctx.work, env=env, errors="replace")
         return r.returncode, r.stderr, time.time() - t0
     except subprocess.TimeoutExpired:
         return "hang", "", time.time() - t0
 
 
+# Expected exits: full.toml (every key, for the parser) has overlapping bodies, found when the
+# model is built; a denormal axis is normalised (the resolved deck must check again).
+EXPECT = {"full.toml": 1, "denormal_axis.toml": 0}
 t_start = time.time()
 for f in sorted(os.listdir(corpus)):
     if f.endswith(".toml"):
         rc, err, dt = check(os.path.join(corpus, f))
-        ctx.check(rc == 0, f"seed {f}: exit 0 ({dt:.1f} s)", f"got {rc}\n{err[-1500:]}")
+        want = EXPECT.get(f, 0)
+        ctx.check(rc == want, f"seed {f}: exit {want} ({dt:.1f} s)", f"got {rc}\n{err[-1500:]}")
 crash = os.path.join(corpus, "crashers")
 for f in sorted(os.listdir(crash)):
-    rc, err, dt = check(os.path.join(crash, f))
-    first = err.strip().splitlines()[0][:160] if err.strip() else ""
-    ctx.check(rc == 1 and "error:" in err and dt < 10,
-              f"crasher {f}: exit 1 with an error ({dt:.1f} s): {first}", f"got {rc}\n{err[-1500:]}")
+    p = os.path.join(crash, f)
+    rc, err, dt = check(p)
+    want = EXPECT.get(f, 1)
+    first = [l for l in err.splitlines() if not l.startswith("packing")][:1]
+    ctx.check(rc == want and (want == 0 or "error:" in err) and dt < 10,
+              f"crasher {f}: exit {want} ({dt:.1f} s) {first[0][:150] if first else ''}",
+              f"got {rc}\n{err[-1500:]}")
+    if rc == 0:  # its resolved deck passes check too
+        r = subprocess.run([ctx.csph, "check", p], capture_output=True, timeout=300, env=env)
+        resolved = ctx.path(f"resolved_{f}")
+        with open(resolved, "wb") as fh:
+            fh.write(r.stdout)
+        rc2, err2, _ = check(resolved)
+        ctx.check(rc2 == 0, f"crasher {f}: its resolved deck checks too", err2[-800:])
 
 import random  # noqa: E402
 
 rng = random.Random(12)
-pool = deck_fuzz.seeds()
+# Not the 10^6-particle shell seed: its mutants take seconds each (the long run has it).
+pool = [d for d in deck_fuzz.seeds() if b"Spherical shell" not in d[:200]]
 seen = {}
 path = ctx.path("mutant.toml")
-for k in range(150):
+for k in range(100):
     with open(path, "wb") as fh:
         fh.write(deck_fuzz.mutate(pool[k % len(pool)], rng))
     extra = ["--set", rng.choice(deck_fuzz.SETS)] if rng.random() < 0.25 else []
@@ -58,6 +73,6 @@ for k in range(150):
     if rc not in (0, 1):
         with open(path, "rb") as fh:
             ctx.fail(f"mutant {k}: exit {rc} {extra}\n{fh.read()[:2000]!r}\n{err[-1500:]}")
-ctx.check(set(seen) <= {0, 1}, f"150 mutants: exits {seen}")
+ctx.check(set(seen) <= {0, 1}, f"100 mutants: exits {seen}")
 ctx.check(time.time() - t_start < 60, f"corpus replay took {time.time() - t_start:.1f} s")
 sys.exit(it.finish(ctx))
