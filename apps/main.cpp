@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <malloc.h>
 #include <omp.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -168,11 +169,16 @@ void warn_free_space(const SimulationConfig& cfg, const Simulation& sim, const s
 std::string out_of_memory(const char* phase, const SimulationConfig* cfg) {
   if (cfg == nullptr) return fmt::format("out of memory while {}", phase);
   const double n = particle_estimate(*cfg);
+  rlimit as{};
+  const bool limited = getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY;
   return fmt::format(
       "out of memory while {}: the bodies make about {:.3g} particles, needing about {:.3g} GiB "
-      "(700 B/particle); {:.1f} GiB available. Increase the spacing or use a larger machine.",
+      "(700 B/particle); {:.1f} GiB available{}. Increase the spacing or use a larger machine.",
       phase, n, n * 700.0 / 1073741824.0,
-      static_cast<double>(available_memory_bytes()) / 1073741824.0);
+      static_cast<double>(available_memory_bytes()) / 1073741824.0,
+      limited ? fmt::format(", address space limited to {:.3g} GiB (ulimit -v)",
+                            static_cast<double>(as.rlim_cur) / 1073741824.0)
+              : std::string());
 }
 
 // A fresh run or a restart into out: the directory's lock (held until the process ends), the
