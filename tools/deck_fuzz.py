@@ -13,6 +13,7 @@ Run it again whenever the deck grammar grows.
 import argparse
 import os
 import random
+import re
 import resource
 import subprocess
 import sys
@@ -31,7 +32,15 @@ SETS = ["run.cfl=0.5", "bodies.0.spacing=-1", "materials.x.eos=ideal_gas", "bodi
         "bodies.0.shape.box.hi=[1e300,1,1]"]
 
 
-def seeds():
+def coarsen(data, factor):
+    """Spacings times `factor`: an accepted mutant fills factor^3 fewer particles (the check of
+    the shell seed at 0.5 mm fills ~10^6 in seconds; the grammar is the same at 2 mm)."""
+    def scale(m):
+        return m.group(1) + repr(float(m.group(2)) * factor).encode()
+    return re.sub(rb"(^spacing = )([0-9.eE+-]+)", scale, data, flags=re.M)
+
+
+def seeds(factor=1.0):
     out = []
     for d in (CORPUS, os.path.join(CORPUS, "crashers")):
         if not os.path.isdir(d):
@@ -41,7 +50,7 @@ def seeds():
                 with open(os.path.join(d, f), "rb") as fh:
                     data = fh.read()
                 if len(data) < 20000:  # the big crashers are replayed as they are, not mutated
-                    out.append(data)
+                    out.append(coarsen(data, factor) if factor != 1.0 else data)
     return out
 
 
@@ -100,9 +109,11 @@ def main():
                    help="wall seconds before a check counts as a hang (a deck of 10^6 "
                    "particles takes ~10 CPU s to fill; a niced run waits for the CPU)")
     p.add_argument("--keep", default="", help="directory for failing mutants")
+    p.add_argument("--coarsen", type=float, default=4.0,
+                   help="seed spacings times this (1: the corpus as it is)")
     a = p.parse_args()
     rng = random.Random(a.seed)
-    pool = seeds()
+    pool = seeds(a.coarsen)
     if not pool:
         sys.exit(f"no seed decks under {CORPUS}")
     exits, failures, slow, slowest = {}, 0, 0, 0.0
