@@ -68,8 +68,8 @@ auto v3(const Vec3& v) {
 }
 auto tie_of(const RunSpec& r) {
   return std::make_tuple(r.t_end, r.cfl, r.kernel, r.riemann, r.h_factor, r.neighbor_skin,
-                         r.dt_initial, r.dt_max, r.dt_growth, r.density_change, r.max_steps,
-                         r.threads);
+                         r.dt_initial, r.dt_max, r.dt_min, r.dt_growth, r.density_change,
+                         r.max_steps, r.threads);
 }
 auto tie_of(const OutputSpec& o) {
   return std::make_tuple(o.snapshot_times, o.snapshot_every, o.checkpoint_every,
@@ -354,6 +354,32 @@ TEST(Deck, LoadDeckFromFile) {
   } catch (const InputError& e) {
     EXPECT_HAS(std::string(e.what()), path.string());
   }
+}
+
+// E140: the time-step floor run.dt_min, default t_end / 1e10; a step limit below it is an error.
+TEST(Deck, TimeStepFloor) {
+  EXPECT_EQ(parse_deck(kBase, "test.toml").run.dt_min, 1.0 / 1e10);
+  EXPECT_EQ(parse_deck(kBase, "test.toml", {"run.t_end=3"}).run.dt_min, 3.0 / 1e10);
+  EXPECT_EQ(parse_deck(kBase, "test.toml", {"run.dt_min=1e-6"}).run.dt_min, 1e-6);
+  const SimulationConfig c = parse_deck(kBase, "test.toml");
+  EXPECT_EQ(parse_deck(c.resolved_toml, "again.toml").run.dt_min, c.run.dt_min);
+  expect_error(kBase, {"--set run.dt_max", "must be >= run.dt_min", "1e-30"}, {"run.dt_max=1e-30"});
+  expect_error(kBase, {"run.dt_min", "must be < run.t_end"}, {"run.dt_min=2"});
+  expect_error(kBase, {"run.dt_min", "must be > 0"}, {"run.dt_min=0"});
+  expect_error(with(kBase, "cfl = 0.3", "cfl = 0.3\ndt_min = 1e-3\ndt_initial = 1e-4"),
+               {"test.toml:5:", "run.dt_initial", "must be 0 or >= run.dt_min"});
+}
+
+// A denormal component: scaled by the largest component, not by its overflowing reciprocal.
+TEST(Deck, DenormalUnitVector) {
+  const std::string d = with(kBase, "spacing = 0.1",
+                             "spacing = 0.1\n\n[[boundaries]]\nkind = \"symmetry\"\nnormal = "
+                             "[1e-320, 0, 0]\n");
+  const SimulationConfig c = parse_deck(d, "test.toml");
+  ASSERT_EQ(c.boundaries.size(), 1u);
+  EXPECT_EQ(c.boundaries[0].normal.x, 1.0);
+  EXPECT_EQ(c.boundaries[0].normal.y, 0.0);
+  EXPECT_EQ(parse_deck(c.resolved_toml, "again.toml").boundaries[0].normal.x, 1.0);
 }
 
 TEST(DeckCorpus, FilesMatchEmbedded) {
