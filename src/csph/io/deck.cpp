@@ -86,14 +86,14 @@ void read_run(const Table& root, SimulationConfig& c) {
     t.fail_at("dt_initial",
               fmt::format("must be <= run.dt_max = {}, got {}", r.dt_max, r.dt_initial));
   if (r.dt_min >= r.t_end)
-    t.fail_at("dt_min", fmt::format("must be < run.t_end = {}, got {}", r.t_end, r.dt_min));
+    t.fail_at("dt_min", fmt::format("must be < run.t_end = {:.6g}, got {:.6g}", r.t_end, r.dt_min));
   if (r.dt_max < r.dt_min)
-    t.fail_at("dt_max", fmt::format("must be >= run.dt_min = {} (every step would be below the "
-                                    "floor: more than t_end / dt_min steps), got {}",
+    t.fail_at("dt_max", fmt::format("must be >= run.dt_min = {:.6g} (every step would be below "
+                                    "the floor: more than t_end / dt_min steps), got {:.6g}",
                                     r.dt_min, r.dt_max));
   if (r.dt_initial > 0 && r.dt_initial < r.dt_min)
     t.fail_at("dt_initial",
-              fmt::format("must be 0 or >= run.dt_min = {}, got {}", r.dt_min, r.dt_initial));
+              fmt::format("must be 0 or >= run.dt_min = {:.6g}, got {:.6g}", r.dt_min, r.dt_initial));
 }
 
 void read_output(const Table& root, SimulationConfig& c) {
