@@ -199,17 +199,27 @@ int run_or_restart(Simulation& sim, const std::string& out, bool fresh,
 
 int run_in_dir(Simulation& sim, const std::string& out, bool fresh, const char*& phase,
                const std::function<void()>& init) {
+  std::error_code ec;
+  const bool existed = fs::exists(out, ec);
   const RunDirLock lock = RunDirLock::acquire(out);
-  if (fresh) clear_run_outputs(out);
   phase = "setting up the particles";
+  // The earlier run's outputs go once this run writes its own: bad input found in the setup
+  // (exit 1) leaves the directory as it was, and one this command created is removed.
   try {
     init();
+  } catch (const InputError&) {
+    if (!existed && par::Comm::world().root()) fs::remove_all(out, ec);
+    throw;
   } catch (const RuntimeFailure& e) {
-    if (fresh) sim.record_failure_at_start(out, e.what());
+    if (fresh) {
+      clear_run_outputs(out);
+      sim.record_failure_at_start(out, e.what());
+    }
     throw;
   } catch (const Interrupted& e) {
     fmt::print(stderr, "{}\n", e.what());
     try {
+      if (fresh) clear_run_outputs(out);
       sim.record_interrupt_at_start(out, e.what());
     } catch (const std::exception& w) {
       fmt::print(stderr, "error: {}\n", w.what());
@@ -217,6 +227,7 @@ int run_in_dir(Simulation& sim, const std::string& out, bool fresh, const char*&
     }
     return 3;
   }
+  if (fresh) clear_run_outputs(out);
   warn_free_space(sim.config(), sim, out);
   phase = "running the steps";
   return status_code(sim.run(out));

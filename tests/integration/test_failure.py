@@ -85,7 +85,10 @@ D = ctx.path("D")
 r = ctx.run(["run", sod, "-o", D, "--threads", "1", "--set", "bodies.0.density=1e-30",
              "--set", "bodies.0.pressure=1e3"], timeout=60)
 ctx.expect_rc(r, 2, "runaway position: runtime failure")
-ctx.check(re.search(r"(position out of range|non-physical state) at t = .*particle id \d+", r.stderr)
+# The time-step floor (E140) may see the near-vacuum particle's vote first: also a stop that names
+# the particle.
+ctx.check(re.search(r"(position out of range|non-physical state|below run\.dt_min = \S+ us "
+                    r"\(limiter \w+, E140\)) at t = .*particle id \d+", r.stderr)
           is not None, "runaway position: the message names the particle", r.stderr[-2000:])
 
 sys.exit(it.finish(ctx))

@@ -115,7 +115,8 @@ with h5py.File(os.path.join(A, "snapshots", snaps[-1]), "r") as f:
 ckpts = it.files(A, "checkpoints")
 ctx.check(ckpts and all(re.fullmatch(r"ckpt_\d{6}\.h5", n) for n in ckpts),
           "checkpoints/ holds ckpt_NNNNNN.h5 files", f"{ckpts}")
-tmp = [f for _, _, fs in os.walk(A) for f in fs if f.endswith(".tmp") or f.startswith(".csph")]
+tmp = [f for _, _, fs in os.walk(A) for f in fs
+       if f.endswith(".tmp") or (f.startswith(".csph") and f != ".csph.lock")]
 ctx.check(not tmp, "no temporary files left in the run directory", f"{tmp}")
 
 # snapshots.xdmf

@@ -39,7 +39,7 @@ def start(args, d):
 
 
 def wait_for_checkpoint(p, d, timeout=120):
-    """Waits until p's log.txt (not an earlier run's) names a checkpoint."""
+    """Waits until p's log.txt (of the sod deck, not an earlier run's) names a checkpoint."""
     deadline = time.time() + timeout
     log = os.path.join(d, "log.txt")
     while time.time() < deadline and p.poll() is None:
@@ -47,7 +47,8 @@ def wait_for_checkpoint(p, d, timeout=120):
             with open(os.path.join(d, ".csph.lock")) as f:
                 mine = f.read().strip() == str(p.pid)
             with open(log) as f:
-                if mine and "\ncheckpoint " in f.read():
+                text = f.read()
+                if mine and f"deck: {sod}" in text and "\ncheckpoint " in text:
                     return True
         except OSError:
             pass

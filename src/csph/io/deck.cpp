@@ -92,8 +92,8 @@ void read_run(const Table& root, SimulationConfig& c) {
                                     "the floor: more than t_end / dt_min steps), got {:.6g}",
                                     r.dt_min, r.dt_max));
   if (r.dt_initial > 0 && r.dt_initial < r.dt_min)
-    t.fail_at("dt_initial",
-              fmt::format("must be 0 or >= run.dt_min = {:.6g}, got {:.6g}", r.dt_min, r.dt_initial));
+    t.fail_at("dt_initial", fmt::format("must be 0 or >= run.dt_min = {:.6g}, got {:.6g}", r.dt_min,
+                                        r.dt_initial));
 }
 
 void read_output(const Table& root, SimulationConfig& c) {
