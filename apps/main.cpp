@@ -304,7 +304,6 @@ int cli_main(int argc, char** argv) {
   }
 
   const char* phase = "reading the deck";
-  const InterruptGuard interrupts;  // from here on a signal gives exit 3
   try {
     if (app.got_subcommand("materials")) {
       print_materials();
@@ -336,6 +335,7 @@ int cli_main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("pack")) {
+      const InterruptGuard interrupts;  // a signal from here on: exit 3 (check, analyze: default)
       SimulationConfig cfg = load_deck(deck, sets);
       if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
       check_memory(cfg);
@@ -343,6 +343,7 @@ int cli_main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("run")) {
+      const InterruptGuard interrupts;  // a signal from here on: exit 3 (check, analyze: default)
       SimulationConfig cfg = load_deck(deck, sets);
       if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
       check_memory(cfg);
@@ -352,6 +353,7 @@ int cli_main(int argc, char** argv) {
       return run_or_restart(sim, out, true, [&] { sim.initialize(); });
     }
     if (app.got_subcommand("restart")) {
+      const InterruptGuard interrupts;  // a signal from here on: exit 3 (check, analyze: default)
       if (!fs::is_regular_file(ckpt))
         throw InputError(fmt::format("checkpoint '{}' does not exist or is not a file", ckpt));
       const std::string deck_text = read_deck_from_file(ckpt);
