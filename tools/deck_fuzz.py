@@ -15,6 +15,7 @@ import os
 import random
 import re
 import resource
+import signal
 import subprocess
 import sys
 import tempfile
@@ -112,52 +113,74 @@ def main():
     p.add_argument("--coarsen", type=float, default=4.0,
                    help="seed spacings times this (1: the corpus as it is)")
     a = p.parse_args()
+    a.csph = os.path.abspath(a.csph)  # the checks run in a scratch directory
     rng = random.Random(a.seed)
     pool = seeds(a.coarsen)
     if not pool:
         sys.exit(f"no seed decks under {CORPUS}")
-    exits, failures, slow, slowest = {}, 0, 0, 0.0
+    exits, failures = {}, 0
     work = tempfile.mkdtemp(prefix="csph_fuzz_")
     path = os.path.join(work, "mutant.toml")
     t0 = time.time()
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    for k in range(a.count):
-        text = mutate(pool[k % len(pool)], rng)
-        with open(path, "wb") as f:
-            f.write(text)
-        cmd = [a.csph, "check", path]
-        if rng.random() < 0.25:
-            cmd += ["--set", rng.choice(SETS)]
-        # CPU seconds, not wall: a niced fuzzer on a busy machine waits for the CPU.
-        t1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t1 = t1.ru_utime + t1.ru_stime
-        try:
-            r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                               timeout=a.timeout, cwd=work, env=env)
-            rc = r.returncode
-        except subprocess.TimeoutExpired:
-            rc = "hang"
-        t2 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        dt = t2.ru_utime + t2.ru_stime - t1
-        slowest = max(slowest, dt)
-        if dt > 10:
-            slow += 1
-        exits[rc] = exits.get(rc, 0) + 1
-        if rc not in (0, 1):
-            failures += 1
-            print(f"FAIL mutant {k}: exit {rc} ({' '.join(cmd[3:])})", flush=True)
-            if a.keep:
-                os.makedirs(a.keep, exist_ok=True)
-                with open(os.path.join(a.keep, f"mutant_{a.seed}_{k}.toml"), "wb") as f:
-                    f.write(text)
-        if (k + 1) % 1000 == 0:
-            el = time.time() - t0
-            print(f"{k + 1} mutants, {el:.0f} s, {(k + 1) / el:.1f}/s, exits {exits}, "
-                  f"{slow} over 10 CPU s (slowest {slowest:.1f} s)", flush=True)
+    # SIGTERM or Ctrl-C ends the run with the summary of the mutants done so far.
+    signal.signal(signal.SIGTERM, stop)
+    done = 0
+    try:
+        for k in range(a.count):
+            failures += one(k, pool, rng, a, path, work, env, exits, t0)
+            done = k + 1
+    except KeyboardInterrupt:
+        pass
     el = time.time() - t0
-    print(f"done: {a.count} mutants in {el:.0f} s ({a.count / max(el, 1e-9):.1f}/s), "
+    slow, slowest = STATS["slow"], STATS["slowest"]
+    print(f"done: {done} mutants in {el:.0f} s ({done / max(el, 1e-9):.1f}/s), "
           f"exits {exits}, failures {failures}, {slow} over 10 CPU s (slowest {slowest:.1f})")
     return 1 if failures else 0
+
+
+STATS = {"slow": 0, "slowest": 0.0}
+
+
+def stop(signum, frame):
+    raise KeyboardInterrupt
+
+
+def one(k, pool, rng, a, path, work, env, exits, t0):
+    """Mutant k through csph check; 1 if it failed (exit not 0 or 1, or a hang)."""
+    text = mutate(pool[k % len(pool)], rng)
+    with open(path, "wb") as f:
+        f.write(text)
+    cmd = [a.csph, "check", path]
+    if rng.random() < 0.25:
+        cmd += ["--set", rng.choice(SETS)]
+    # CPU seconds, not wall: a niced fuzzer on a busy machine waits for the CPU.
+    t1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t1 = t1.ru_utime + t1.ru_stime
+    try:
+        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                           timeout=a.timeout, cwd=work, env=env)
+        rc = r.returncode
+    except subprocess.TimeoutExpired:
+        rc = "hang"
+    t2 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    dt = t2.ru_utime + t2.ru_stime - t1
+    STATS["slowest"] = max(STATS["slowest"], dt)
+    if dt > 10:
+        STATS["slow"] += 1
+    exits[rc] = exits.get(rc, 0) + 1
+    failed = rc not in (0, 1)
+    if failed:
+        print(f"FAIL mutant {k}: exit {rc} ({' '.join(cmd[3:])})", flush=True)
+        if a.keep:
+            os.makedirs(a.keep, exist_ok=True)
+            with open(os.path.join(a.keep, f"mutant_{a.seed}_{k}.toml"), "wb") as f:
+                f.write(text)
+    if (k + 1) % 1000 == 0:
+        el = time.time() - t0
+        print(f"{k + 1} mutants, {el:.0f} s, {(k + 1) / el:.1f}/s, exits {exits}, "
+              f"{STATS['slow']} over 10 CPU s (slowest {STATS['slowest']:.1f})", flush=True)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
