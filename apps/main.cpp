@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <malloc.h>
 #include <omp.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -10,9 +11,12 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <new>
 
 #include "csph/analysis/analyze_run.hpp"
+#include "csph/core/interrupt.hpp"
 #include "csph/io/deck.hpp"
 #include "csph/io/hdf5_file.hpp"
 #include "csph/materials/eos.hpp"
@@ -21,6 +25,7 @@
 #include "csph/parallel/comm.hpp"
 #include "csph/setup/estimate.hpp"
 #include "csph/simulation/packing_report.hpp"
+#include "csph/simulation/run_dir.hpp"
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
 #include "sweep.hpp"
@@ -149,6 +154,87 @@ std::string restart_dir(const std::string& ckpt) {
   return parent.parent_path().string();
 }
 
+// Before a long run: the outputs' size (E141) against the free space, a warning only (the
+// estimate assumes every file holds every field of every particle).
+void warn_free_space(const SimulationConfig& cfg, const Simulation& sim, const std::string& out) {
+  const double need =
+      estimate_output_bytes(cfg, static_cast<double>(sim.particles().n_owned()),
+                            static_cast<double>(sim.particles().bytes_per_particle()));
+  const double have = free_bytes(out);
+  if (have >= 0 && need > have && par::Comm::world().root())
+    fmt::print(stderr,
+               "warning: the run's snapshots and checkpoints need about {:.3g} GB (E141), the file "
+               "system of '{}' has {:.3g} GB free\n",
+               need / 1e9, out, have / 1e9);
+}
+
+std::string out_of_memory(const char* phase, const SimulationConfig* cfg) {
+  if (cfg == nullptr) return fmt::format("out of memory while {}", phase);
+  const double n = particle_estimate(*cfg);
+  rlimit as{};
+  const bool limited = getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY;
+  return fmt::format(
+      "out of memory while {}: the bodies make about {:.3g} particles, needing about {:.3g} GiB "
+      "(700 B/particle); {:.1f} GiB available{}. Increase the spacing or use a larger machine.",
+      phase, n, n * 700.0 / 1073741824.0,
+      static_cast<double>(available_memory_bytes()) / 1073741824.0,
+      limited ? fmt::format(", address space limited to {:.3g} GiB (ulimit -v)",
+                            static_cast<double>(as.rlim_cur) / 1073741824.0)
+              : std::string());
+}
+
+// A fresh run or a restart into out: the directory's lock (held until the process ends), the
+// earlier run's outputs cleared for a fresh run, the setup interruptible (exit 3 with log.txt and
+// summary.json "interrupted").
+int run_in_dir(Simulation& sim, const std::string& out, bool fresh, const char*& phase,
+               const std::function<void()>& init);
+
+int run_or_restart(Simulation& sim, const std::string& out, bool fresh,
+                   const std::function<void()>& init) {
+  const char* phase = "taking the run directory";
+  try {
+    return run_in_dir(sim, out, fresh, phase, init);
+  } catch (const std::bad_alloc&) {
+    throw RuntimeFailure(out_of_memory(phase, &sim.config()));
+  }
+}
+
+int run_in_dir(Simulation& sim, const std::string& out, bool fresh, const char*& phase,
+               const std::function<void()>& init) {
+  std::error_code ec;
+  const bool existed = fs::exists(out, ec);
+  const RunDirLock lock = RunDirLock::acquire(out);
+  phase = "setting up the particles";
+  // The earlier run's outputs go once this run writes its own: bad input found in the setup
+  // (exit 1) leaves the directory as it was, and one this command created is removed.
+  try {
+    init();
+  } catch (const InputError&) {
+    if (!existed && par::Comm::world().root()) fs::remove_all(out, ec);
+    throw;
+  } catch (const RuntimeFailure& e) {
+    if (fresh) {
+      clear_run_outputs(out);
+      sim.record_failure_at_start(out, e.what());
+    }
+    throw;
+  } catch (const Interrupted& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    try {
+      if (fresh) clear_run_outputs(out);
+      sim.record_interrupt_at_start(out, e.what());
+    } catch (const std::exception& w) {
+      fmt::print(stderr, "error: {}\n", w.what());
+      return 2;
+    }
+    return 3;
+  }
+  if (fresh) clear_run_outputs(out);
+  warn_free_space(sim.config(), sim, out);
+  phase = "running the steps";
+  return status_code(sim.run(out));
+}
+
 }  // namespace
 
 int cli_main(int argc, char** argv) {
@@ -219,6 +305,7 @@ int cli_main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
 
+  const char* phase = "reading the deck";
   try {
     if (app.got_subcommand("materials")) {
       print_materials();
@@ -250,6 +337,7 @@ int cli_main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("pack")) {
+      const InterruptGuard interrupts;  // a signal from here on: exit 3 (check, analyze: default)
       SimulationConfig cfg = load_deck(deck, sets);
       if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
       check_memory(cfg);
@@ -257,21 +345,17 @@ int cli_main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("run")) {
+      const InterruptGuard interrupts;  // a signal from here on: exit 3 (check, analyze: default)
       SimulationConfig cfg = load_deck(deck, sets);
       if (cfg.run.threads > 0 && threads == 0) omp_set_num_threads(cfg.run.threads);
       check_memory(cfg);
       if (out.empty()) out = (fs::path("runs") / fs::path(deck).stem()).string();
       check_output_dir(out);
       Simulation sim(std::move(cfg));
-      try {
-        sim.initialize();
-      } catch (const RuntimeFailure& e) {
-        sim.record_failure_at_start(out, e.what());
-        throw;
-      }
-      return status_code(sim.run(out));
+      return run_or_restart(sim, out, true, [&] { sim.initialize(); });
     }
     if (app.got_subcommand("restart")) {
+      const InterruptGuard interrupts;  // a signal from here on: exit 3 (check, analyze: default)
       if (!fs::is_regular_file(ckpt))
         throw InputError(fmt::format("checkpoint '{}' does not exist or is not a file", ckpt));
       for (const auto& s : sets) check_restart_set(s);
@@ -281,14 +365,19 @@ int cli_main(int argc, char** argv) {
       if (out.empty()) out = restart_dir(ckpt);
       check_output_dir(out);
       Simulation sim(std::move(cfg));
-      sim.initialize_from_checkpoint(ckpt);
-      return status_code(sim.run(out));
+      return run_or_restart(sim, out, false, [&] { sim.initialize_from_checkpoint(ckpt); });
     }
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;
   } catch (const RuntimeFailure& e) {
     fmt::print(stderr, "runtime failure: {}\n", e.what());
+    return 2;
+  } catch (const Interrupted& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 3;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "runtime failure: {}\n", out_of_memory(phase, nullptr));
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
