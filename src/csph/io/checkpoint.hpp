@@ -7,7 +7,11 @@
 // to the output fields, the neighbour-list build state (role list), and a group /state with three
 // subgroups whose attributes are the maps of CheckpointState: /state/scalars (f64), /state/integers
 // (i64), /state/strings (UTF-8 strings). Doubles are stored as native IEEE doubles, so they read
-// back bit for bit.
+// back bit for bit. /state/rank_rows (i64, one row per writing rank) holds each rank's row count,
+// so that a restart on the same rank count gives every rank back its own rows.
+//
+// Under MPI every rank calls both functions. The state maps must be the same on every rank (the
+// file takes rank 0's values; their keys are checked): run-wide sums are reduced by the caller.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -24,7 +28,7 @@ struct CheckpointState {
 
 // Atomic (path + ".tmp", then rename; parent directories are created). Throws RuntimeFailure.
 void write_checkpoint(const std::string& path, const ParticleStore& ps, const SnapshotMeta& meta,
-                      const CheckpointState& st);
+                      const CheckpointState& st, const par::Comm& comm = par::Comm());
 
 struct LoadedCheckpoint {
   SnapshotMeta meta;
@@ -34,7 +38,11 @@ struct LoadedCheckpoint {
 // Reads a checkpoint into `ps`: resize_owned to the stored count, enables the on-demand fields
 // present in the file and fills every field it holds. Throws InputError if the file is missing,
 // unreadable, not a csph checkpoint, or lacks an evolved or rate field that is always present (or
-// already enabled in `ps`).
-LoadedCheckpoint read_checkpoint(const std::string& path, ParticleStore& ps);
+// already enabled in `ps`). Under MPI each rank reads the rows of slab_of(global); by default its
+// own rows when the writer had as many ranks (rank_rows), else the even split (even_slab). The
+// state is read by every rank.
+LoadedCheckpoint read_checkpoint(const std::string& path, ParticleStore& ps,
+                                 const par::Comm& comm = par::Comm(),
+                                 const SlabOf& slab_of = nullptr);
 
 }  // namespace csph

@@ -1,8 +1,7 @@
 #include "csph/io/hdf5_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -59,18 +58,6 @@ hid_t mem_type(Elem e) {
   return H5T_NATIVE_DOUBLE;
 }
 
-// Strings are written as UTF-8; read with the file's character set, since HDF5 converts
-// between none (reading an ASCII string through a UTF-8 memory type fails).
-Id string_type(bool variable, std::size_t size, H5T_cset_t cset = H5T_CSET_UTF8) {
-  Id t(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(t, variable ? H5T_VARIABLE : size);
-  H5Tset_cset(t, cset);
-  return t;
-}
-Id vl_string_type() {
-  return string_type(true, 0);
-}
-
 // Selects the slab rows in `fspace` and returns the matching memory space (nothing selected
 // when the slab is empty, so that an MPI rank without rows still joins a collective write).
 Id select_slab(hid_t fspace, int cols, const RowSlab& s) {
@@ -90,6 +77,20 @@ Id select_slab(hid_t fspace, int cols, const RowSlab& s) {
 
 }  // namespace
 
+Id detail::string_type(bool variable, std::size_t size, H5T_cset_t cset) {
+  Id t(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(t, variable ? H5T_VARIABLE : size);
+  H5Tset_cset(t, cset);
+  return t;
+}
+
+namespace {
+using detail::string_type;
+Id vl_string_type() {
+  return string_type(true, 0);
+}
+}  // namespace
+
 hid_t File::check(hid_t id, const std::string& what) const {
   if (id < 0) fail(what);
   return id;
@@ -107,60 +108,103 @@ void File::fail(const std::string& what) const {
   throw InputError(msg);
 }
 
-File File::create(const std::string& path) {
-  quiet_hdf5_errors();
-  File f(path, true);
-  Id fapl(f.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create a file access list"), H5Pclose);
+namespace {
+// The access and transfer lists: MPI-IO and collective transfers with a group, else defaults.
+Id access_list(const File& f) {
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (fapl.get() < 0) f.fail("cannot create a file access list");
   // Strong close: H5Fclose also closes anything still open, so the file is complete on return.
   H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
-  f.file_ = Id(
-      f.check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "cannot create HDF5 file"),
-      H5Fclose);
-  f.dxpl_ = Id(f.check(H5Pcreate(H5P_DATASET_XFER), "cannot create a transfer list"), H5Pclose);
+  if (f.parallel() && H5Pset_fapl_mpio(fapl, f.comm().raw(), MPI_INFO_NULL) < 0)
+    f.fail("cannot select MPI-IO");
+  return fapl;
+}
+Id transfer_list(const File& f) {
+  Id dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  if (dxpl.get() < 0) f.fail("cannot create a transfer list");
+  if (f.parallel() && H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE) < 0)
+    f.fail("cannot select collective transfers");
+  return dxpl;
+}
+}  // namespace
+
+File File::create(const std::string& path, const par::Comm& comm) {
+  quiet_hdf5_errors();
+  File f(path, true, comm);
+  f.op([&] {
+    const Id fapl = access_list(f);
+    f.file_ = Id(f.check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
+                         "cannot create HDF5 file"),
+                 H5Fclose);
+    f.dxpl_ = transfer_list(f);
+  });
   return f;
 }
 
-File File::open_read(const std::string& path) {
+File File::open_read(const std::string& path, const par::Comm& comm) {
   quiet_hdf5_errors();
-  File f(path, false);
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) f.fail("not an HDF5 file");
-  Id fapl(f.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create a file access list"), H5Pclose);
-  H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+  File f(path, false, comm);
+  f.op([&] {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+    if (H5Fis_hdf5(path.c_str()) <= 0) f.fail("not an HDF5 file");
+  });
+  // The checks above agreed first: H5Fopen is collective under MPI.
+  f.op([&] {
+    const Id fapl = access_list(f);
+    f.file_ =
+        Id(f.check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl), "cannot open HDF5 file"), H5Fclose);
+    f.dxpl_ = transfer_list(f);
+  });
+  return f;
+}
+
+File File::open_write(const std::string& path) {
+  quiet_hdf5_errors();
+  File f(path, true, par::Comm());
+  const Id fapl = access_list(f);
   f.file_ =
-      Id(f.check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl), "cannot open HDF5 file"), H5Fclose);
-  f.dxpl_ = Id(f.check(H5Pcreate(H5P_DATASET_XFER), "cannot create a transfer list"), H5Pclose);
+      Id(f.check(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl), "cannot open HDF5 file"), H5Fclose);
+  f.dxpl_ = transfer_list(f);
   return f;
 }
 
 void File::close() {
-  dxpl_.reset();
-  if (file_.get() < 0) return;
-  const hid_t id = file_.release();
-  if (writing_ && H5Fflush(id, H5F_SCOPE_GLOBAL) < 0) {
-    H5Fclose(id);
-    fail("cannot flush file");
-  }
-  if (H5Fclose(id) < 0) fail("cannot close file");
+  op([&] {
+    dxpl_.reset();
+    if (file_.get() < 0) return;
+    const hid_t id = file_.release();
+    if (writing_ && H5Fflush(id, H5F_SCOPE_GLOBAL) < 0) {
+      H5Fclose(id);
+      fail("cannot flush file");
+    }
+    if (H5Fclose(id) < 0) fail("cannot close file");
+  });
 }
 
 Id File::create_group(hid_t parent, const std::string& name) const {
-  return Id(check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                  "cannot create group '" + name + "'"),
-            H5Gclose);
+  return op([&] {
+    return Id(check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "cannot create group '" + name + "'"),
+              H5Gclose);
+  });
 }
 
 Id File::open_group(hid_t parent, const std::string& name) const {
-  if (!has_link(parent, name)) fail("missing group '" + name + "'");
-  return Id(check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "cannot open group '" + name + "'"),
-            H5Gclose);
+  return op([&] {
+    if (!has_link(parent, name)) fail("missing group '" + name + "'");
+    return Id(
+        check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "cannot open group '" + name + "'"),
+        H5Gclose);
+  });
 }
 
 bool File::has_link(hid_t parent, const std::string& name) const {
-  const htri_t r = H5Lexists(parent, name.c_str(), H5P_DEFAULT);
-  if (r < 0) fail("cannot look up '" + name + "'");
-  return r > 0;
+  return op([&] {
+    const htri_t r = H5Lexists(parent, name.c_str(), H5P_DEFAULT);
+    if (r < 0) fail("cannot look up '" + name + "'");
+    return r > 0;
+  });
 }
 
 namespace {
@@ -174,26 +218,62 @@ void write_scalar_attr(const File& f, hid_t obj, const std::string& name, hid_t 
 }
 }  // namespace
 
+namespace {
+template <class T>
+std::string bytes_of(const T& v) {
+  return std::string(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+T from_bytes(const std::string& b) {
+  T v{};
+  std::memcpy(&v, b.data(), std::min(b.size(), sizeof(T)));
+  return v;
+}
+}  // namespace
+
+std::string File::root_value(const std::string& mine, const std::string& name) const {
+  if (!comm_.is_mpi()) return mine;
+  std::string r = comm_.broadcast(mine, 0);
+#ifdef NDEBUG
+  (void)name;
+#else
+  // A value that differs between ranks is a caller's reduction missing (docs/parallel.md, I/O).
+  if (r != mine) fail("'" + name + "' differs between ranks (the file takes rank 0's)");
+#endif
+  return r;
+}
+
 void File::write_attr(hid_t obj, const std::string& name, double v) const {
-  write_scalar_attr(*this, obj, name, H5T_NATIVE_DOUBLE,
-                    [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_DOUBLE, &v); });
+  op([&] {
+    const double w = from_bytes<double>(root_value(bytes_of(v), name));
+    write_scalar_attr(*this, obj, name, H5T_NATIVE_DOUBLE,
+                      [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_DOUBLE, &w); });
+  });
 }
 
 void File::write_attr(hid_t obj, const std::string& name, std::int64_t v) const {
-  write_scalar_attr(*this, obj, name, H5T_NATIVE_INT64,
-                    [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_INT64, &v); });
+  op([&] {
+    const auto w = from_bytes<std::int64_t>(root_value(bytes_of(v), name));
+    write_scalar_attr(*this, obj, name, H5T_NATIVE_INT64,
+                      [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_INT64, &w); });
+  });
 }
 
 void File::write_attr(hid_t obj, const std::string& name, const std::string& v) const {
-  const Id t = vl_string_type();
-  const char* p = v.c_str();
-  write_scalar_attr(*this, obj, name, t, [&](hid_t a) { return H5Awrite(a, t, &p); });
+  op([&] {
+    const std::string w = root_value(v, name);
+    const Id t = vl_string_type();
+    const char* p = w.c_str();
+    write_scalar_attr(*this, obj, name, t, [&](hid_t a) { return H5Awrite(a, t, &p); });
+  });
 }
 
 bool File::has_attr(hid_t obj, const std::string& name) const {
-  const htri_t r = H5Aexists(obj, name.c_str());
-  if (r < 0) fail("cannot look up attribute '" + name + "'");
-  return r > 0;
+  return op([&] {
+    const htri_t r = H5Aexists(obj, name.c_str());
+    if (r < 0) fail("cannot look up attribute '" + name + "'");
+    return r > 0;
+  });
 }
 
 namespace {
@@ -211,190 +291,128 @@ Id open_attr(const File& f, hid_t obj, const std::string& name, H5T_class_t cls,
 }  // namespace
 
 double File::read_attr_f64(hid_t obj, const std::string& name) const {
-  const Id a = open_attr(*this, obj, name, H5T_FLOAT, "floating-point scalar");
-  double v = 0;
-  check(H5Aread(a, H5T_NATIVE_DOUBLE, &v), "cannot read attribute", name);
-  return v;
+  return op([&] {
+    const Id a = open_attr(*this, obj, name, H5T_FLOAT, "floating-point scalar");
+    double v = 0;
+    check(H5Aread(a, H5T_NATIVE_DOUBLE, &v), "cannot read attribute", name);
+    return v;
+  });
 }
 
 std::int64_t File::read_attr_i64(hid_t obj, const std::string& name) const {
-  const Id a = open_attr(*this, obj, name, H5T_INTEGER, "integer scalar");
-  std::int64_t v = 0;
-  check(H5Aread(a, H5T_NATIVE_INT64, &v), "cannot read attribute", name);
-  return v;
+  return op([&] {
+    const Id a = open_attr(*this, obj, name, H5T_INTEGER, "integer scalar");
+    std::int64_t v = 0;
+    check(H5Aread(a, H5T_NATIVE_INT64, &v), "cannot read attribute", name);
+    return v;
+  });
 }
 
 std::string File::read_attr_string(hid_t obj, const std::string& name) const {
-  const Id a = open_attr(*this, obj, name, H5T_STRING, "string");
-  Id ftype(H5Aget_type(a), H5Tclose);
-  const H5T_cset_t cset = H5Tget_cset(ftype);
-  if (H5Tis_variable_str(ftype) > 0) {
-    const Id t = string_type(true, 0, cset);
-    char* p = nullptr;
-    check(H5Aread(a, t, &p), "cannot read attribute", name);
-    std::string s = p ? p : "";
-    H5free_memory(p);
+  return op([&] {
+    const Id a = open_attr(*this, obj, name, H5T_STRING, "string");
+    Id ftype(H5Aget_type(a), H5Tclose);
+    const H5T_cset_t cset = H5Tget_cset(ftype);
+    if (H5Tis_variable_str(ftype) > 0) {
+      const Id t = string_type(true, 0, cset);
+      char* p = nullptr;
+      check(H5Aread(a, t, &p), "cannot read attribute", name);
+      std::string s = p ? p : "";
+      H5free_memory(p);
+      return s;
+    }
+    const std::size_t n = H5Tget_size(ftype);
+    const Id t = string_type(false, n, cset);
+    std::string s(n, '\0');
+    check(H5Aread(a, t, s.data()), "cannot read attribute", name);
+    s.resize(s.find('\0') == std::string::npos ? n : s.find('\0'));
     return s;
-  }
-  const std::size_t n = H5Tget_size(ftype);
-  const Id t = string_type(false, n, cset);
-  std::string s(n, '\0');
-  check(H5Aread(a, t, s.data()), "cannot read attribute", name);
-  s.resize(s.find('\0') == std::string::npos ? n : s.find('\0'));
-  return s;
+  });
 }
 
 std::vector<std::string> File::attr_names(hid_t obj) const {
-  std::vector<std::string> names;
-  auto cb = [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
-    try {
-      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-    } catch (...) {
-      return -1;
-    }
-    return 0;
-  };
-  hsize_t idx = 0;
-  if (H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, &idx, cb, &names) < 0)
-    fail("cannot list attributes");
-  return names;
+  return op([&] {
+    std::vector<std::string> names;
+    auto cb = [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+      try {
+        static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+      } catch (...) {
+        return -1;
+      }
+      return 0;
+    };
+    hsize_t idx = 0;
+    if (H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, &idx, cb, &names) < 0)
+      fail("cannot list attributes");
+    return names;
+  });
 }
 
 Id File::write_rows(hid_t parent, const std::string& name, Elem elem, int cols, const void* data,
                     RowSlab slab) const {
-  CSPH_REQUIRE(cols >= 1 && slab.offset + slab.local <= slab.global, "bad row slab");
-  const hsize_t dims[2] = {slab.global, static_cast<hsize_t>(cols)};
-  Id fspace(check(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), "cannot create dataspace"),
-            H5Sclose);
-  Id d(check(H5Dcreate2(parent, name.c_str(), mem_type(elem), fspace, H5P_DEFAULT, H5P_DEFAULT,
-                        H5P_DEFAULT),
-             "cannot create dataset '" + name + "'"),
-       H5Dclose);
-  const Id mspace = select_slab(fspace, cols, slab);
-  const double dummy = 0;
-  check(H5Dwrite(d, mem_type(elem), mspace, fspace, dxpl_, data ? data : &dummy),
-        "cannot write dataset", name);
-  return d;
+  // Checked in a step of its own: a rank with a bad slab must not leave the others in a collective.
+  op([&] { CSPH_REQUIRE(cols >= 1 && slab.offset + slab.local <= slab.global, "bad row slab"); });
+  return op([&] {
+    const hsize_t dims[2] = {slab.global, static_cast<hsize_t>(cols)};
+    Id fspace(check(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), "cannot create dataspace"),
+              H5Sclose);
+    // Parallel: no fill at allocation (every row is written), which would be a collective write.
+    Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    if (parallel()) H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER);
+    Id d(check(H5Dcreate2(parent, name.c_str(), mem_type(elem), fspace, H5P_DEFAULT,
+                          parallel() ? dcpl.get() : H5P_DEFAULT, H5P_DEFAULT),
+               "cannot create dataset '" + name + "'"),
+         H5Dclose);
+    const Id mspace = select_slab(fspace, cols, slab);
+    const double dummy = 0;
+    check(H5Dwrite(d, mem_type(elem), mspace, fspace, dxpl_, data ? data : &dummy),
+          "cannot write dataset", name);
+    return d;
+  });
 }
 
 DatasetInfo File::dataset_info(hid_t parent, const std::string& name) const {
-  DatasetInfo info;
-  if (!has_link(parent, name)) return info;
-  Id d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "cannot open dataset '" + name + "'"),
-       H5Dclose);
-  Id t(H5Dget_type(d), H5Tclose);
-  Id s(H5Dget_space(d), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(s);
-  if (rank < 0 || rank > 8) fail("dataset '" + name + "' has an unsupported shape");
-  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
-  H5Sget_simple_extent_dims(s, dims.data(), nullptr);
-  info.exists = true;
-  info.is_float = H5Tget_class(t) == H5T_FLOAT;
-  info.is_integer = H5Tget_class(t) == H5T_INTEGER;
-  info.type_size = H5Tget_size(t);
-  info.dims.assign(dims.begin(), dims.end());
-  return info;
+  return op([&] {
+    DatasetInfo info;
+    if (!has_link(parent, name)) return info;
+    Id d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "cannot open dataset '" + name + "'"),
+         H5Dclose);
+    Id t(H5Dget_type(d), H5Tclose);
+    Id s(H5Dget_space(d), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(s);
+    if (rank < 0 || rank > 8) fail("dataset '" + name + "' has an unsupported shape");
+    std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+    H5Sget_simple_extent_dims(s, dims.data(), nullptr);
+    info.exists = true;
+    info.is_float = H5Tget_class(t) == H5T_FLOAT;
+    info.is_integer = H5Tget_class(t) == H5T_INTEGER;
+    info.type_size = H5Tget_size(t);
+    info.dims.assign(dims.begin(), dims.end());
+    return info;
+  });
 }
 
 void File::read_rows(hid_t parent, const std::string& name, Elem elem, int cols, void* data,
                      RowSlab slab) const {
-  CSPH_REQUIRE(cols >= 1 && slab.offset + slab.local <= slab.global, "bad row slab");
-  const DatasetInfo info = dataset_info(parent, name);
-  if (!info.exists) fail("missing dataset '" + name + "'");
-  const std::vector<std::uint64_t> want =
-      cols == 1 ? std::vector<std::uint64_t>{slab.global}
-                : std::vector<std::uint64_t>{slab.global, static_cast<std::uint64_t>(cols)};
-  if (info.dims != want) fail("dataset '" + name + "' has an unexpected shape");
-  Id d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "cannot open dataset '" + name + "'"),
-       H5Dclose);
-  Id fspace(H5Dget_space(d), H5Sclose);
-  const Id mspace = select_slab(fspace, cols, slab);
-  double dummy = 0;
-  check(H5Dread(d, mem_type(elem), mspace, fspace, dxpl_, data ? data : &dummy),
-        "cannot read dataset", name);
-}
-
-void File::write_strings(hid_t parent, const std::string& name,
-                         const std::vector<std::string>& v) const {
-  const Id t = vl_string_type();
-  const hsize_t n = v.size();
-  Id space(check(H5Screate_simple(1, &n, nullptr), "cannot create dataspace"), H5Sclose);
-  Id d(check(H5Dcreate2(parent, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             "cannot create dataset '" + name + "'"),
-       H5Dclose);
-  if (v.empty()) return;
-  std::vector<const char*> p;
-  for (const auto& s : v) p.push_back(s.c_str());
-  check(H5Dwrite(d, t, H5S_ALL, H5S_ALL, dxpl_, p.data()), "cannot write dataset", name);
-}
-
-std::vector<std::string> File::read_strings(hid_t parent, const std::string& name) const {
-  if (!has_link(parent, name)) fail("missing dataset '" + name + "'");
-  Id d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "cannot open dataset '" + name + "'"),
-       H5Dclose);
-  Id ftype(H5Dget_type(d), H5Tclose);
-  Id space(H5Dget_space(d), H5Sclose);
-  if (H5Tget_class(ftype) != H5T_STRING || H5Sget_simple_extent_ndims(space) != 1)
-    fail("dataset '" + name + "' is not a list of strings");
-  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
-  std::vector<std::string> out;
-  if (n == 0) return out;
-  const H5T_cset_t cset = H5Tget_cset(ftype);
-  if (H5Tis_variable_str(ftype) > 0) {
-    const Id t = string_type(true, 0, cset);
-    std::vector<char*> p(n, nullptr);
-    check(H5Dread(d, t, H5S_ALL, H5S_ALL, dxpl_, p.data()), "cannot read dataset", name);
-    for (char* s : p) out.emplace_back(s ? s : "");
-#if H5_VERSION_GE(1, 12, 0)
-    H5Treclaim(t, space, H5P_DEFAULT, p.data());
-#else
-    H5Dvlen_reclaim(t, space, H5P_DEFAULT, p.data());
-#endif
-    return out;
-  }
-  const std::size_t len = H5Tget_size(ftype);
-  const Id t = string_type(false, len, cset);
-  std::string buf(n * len, '\0');
-  check(H5Dread(d, t, H5S_ALL, H5S_ALL, dxpl_, buf.data()), "cannot read dataset", name);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::string s = buf.substr(i * len, len);
-    out.push_back(s.substr(0, s.find('\0')));
-  }
-  return out;
-}
-
-void replace_file(const std::string& tmp_path, const std::string& final_path) {
-  // fsync before rename: after a crash the final name holds either the old or the new complete
-  // file, never a truncated one.
-  if (const int fd = ::open(tmp_path.c_str(), O_RDONLY); fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-  std::error_code ec;
-  fs::rename(tmp_path, final_path, ec);
-  if (ec) throw RuntimeFailure(final_path + ": cannot rename temp file (" + ec.message() + ")");
-  const fs::path dir = fs::path(final_path).parent_path();
-  if (const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY); fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
-void write_atomically(const std::string& path, const std::function<void(File&)>& body) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  const fs::path dir = fs::path(path).parent_path();
-  if (!dir.empty()) fs::create_directories(dir, ec);
-  if (ec) throw RuntimeFailure(path + ": cannot create directory (" + ec.message() + ")");
-  try {
-    File f = File::create(tmp);
-    body(f);
-    f.close();
-    replace_file(tmp, path);
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
+  // Checked in a step of its own: a rank that fails here must not leave the others in H5Dread.
+  op([&] {
+    CSPH_REQUIRE(cols >= 1 && slab.offset + slab.local <= slab.global, "bad row slab");
+    const DatasetInfo info = dataset_info(parent, name);
+    if (!info.exists) fail("missing dataset '" + name + "'");
+    const std::vector<std::uint64_t> want =
+        cols == 1 ? std::vector<std::uint64_t>{slab.global}
+                  : std::vector<std::uint64_t>{slab.global, static_cast<std::uint64_t>(cols)};
+    if (info.dims != want) fail("dataset '" + name + "' has an unexpected shape");
+  });
+  op([&] {
+    Id d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "cannot open dataset '" + name + "'"),
+         H5Dclose);
+    Id fspace(H5Dget_space(d), H5Sclose);
+    const Id mspace = select_slab(fspace, cols, slab);
+    double dummy = 0;
+    check(H5Dread(d, mem_type(elem), mspace, fspace, dxpl_, data ? data : &dummy),
+          "cannot read dataset", name);
+  });
 }
 
 }  // namespace csph::h5

@@ -4,14 +4,25 @@
 // naming the file: RuntimeFailure for a file opened to write, InputError for one opened to read.
 //
 // Datasets are written and read as row slabs (RowSlab: local rows at a global offset) from one
-// contiguous buffer, through one transfer property list, so that an MPI build can switch the file
-// access list to MPI-IO and the transfer list to collective without touching the callers.
+// contiguous buffer, through one transfer property list.
+//
+// A File opened with an MPI group (par::Comm::is_mpi()) is parallel HDF5 (docs/parallel.md, I/O):
+// the file access list is MPI-IO and the transfer list collective, so every rank of the group makes
+// every call of this class, in the same order, each with its own slab. Attributes and string lists
+// are metadata: every rank writes the root's value (a debug build checks that they agree). Each
+// call is a step of the file's collective sequence: the ranks agree on failure before it (a rank
+// that failed in the caller's code between two calls stops the others there) and after it (a rank
+// on which HDF5 failed), so that a failure on one rank is an exception on every rank, never a hang.
+// A File opened without a group (the default) is serial and makes no MPI call.
 #include <hdf5.h>
 
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+#include "csph/parallel/comm.hpp"
 
 namespace csph::h5 {
 
@@ -64,9 +75,11 @@ struct DatasetInfo {
 class File {
  public:
   // Creates (truncates) `path` for writing. Failures throw RuntimeFailure.
-  static File create(const std::string& path);
+  static File create(const std::string& path, const par::Comm& comm = par::Comm());
   // Opens an existing file read-only. Missing, unreadable or non-HDF5 files throw InputError.
-  static File open_read(const std::string& path);
+  static File open_read(const std::string& path, const par::Comm& comm = par::Comm());
+  // Opens an existing file for writing, serially (the root's additions after a parallel write).
+  static File open_write(const std::string& path);
 
   File(File&&) = default;
   File& operator=(File&&) = default;
@@ -74,6 +87,13 @@ class File {
 
   const std::string& path() const { return path_; }
   hid_t root() const { return file_.get(); }
+  const par::Comm& comm() const { return comm_; }
+  bool parallel() const { return comm_.is_mpi(); }
+  // Runs `body` (the caller's sequence of calls on this file) so that an exception on any rank
+  // becomes one on every rank, at the latest when `body` returns: RuntimeFailure for a file
+  // opened to write, InputError for one opened to read, with the lowest failing rank's message.
+  // Serial: body().
+  void guard(const std::function<void()>& body) const;
   // Flushes and closes; throws if HDF5 reports a failure.
   void close();
 
@@ -110,20 +130,74 @@ class File {
   [[noreturn]] void fail(const std::string& what) const;
 
  private:
-  File(std::string path, bool writing) : path_(std::move(path)), writing_(writing) {}
+  File(std::string path, bool writing, const par::Comm& comm)
+      : path_(std::move(path)), writing_(writing), comm_(comm) {}
   hid_t check(hid_t id, const std::string& what) const;
   void check(herr_t status, const char* what, const std::string& name) const;
+  // Under MPI: agree on `mine` ("" = no failure on this rank); throws the agreed failure.
+  void sync(const std::string& mine) const;
+  // One step of the collective sequence (see the top of this file); serial: fn().
+  template <class Fn>
+  auto op(Fn&& fn) const -> decltype(fn());
+  // The value of rank 0 on every rank (debug builds: fails where this rank's differs).
+  std::string root_value(const std::string& mine, const std::string& name) const;
 
   std::string path_;
   bool writing_ = false;
+  par::Comm comm_;
   Id file_;
-  Id dxpl_;  // dataset transfer list (default now; collective under MPI)
+  Id dxpl_;                      // dataset transfer list (collective under MPI)
+  mutable int depth_ = 0;        // nesting of op(): only the outermost call agrees
+  mutable bool agreed_ = false;  // an agreed failure was thrown (guard() does not agree again)
 };
+
+template <class Fn>
+auto File::op(Fn&& fn) const -> decltype(fn()) {
+  if (!comm_.is_mpi() || depth_ > 0) return fn();
+  sync({});
+  struct Depth {
+    int& d;
+    explicit Depth(int& x) : d(x) { ++d; }
+    ~Depth() { --d; }
+  };
+  std::string err;
+  if constexpr (std::is_void_v<decltype(fn())>) {
+    try {
+      const Depth in(depth_);
+      fn();
+    } catch (const std::exception& e) {
+      err = e.what();
+    }
+    sync(err);
+  } else {
+    decltype(fn()) out{};
+    try {
+      const Depth in(depth_);
+      out = fn();
+    } catch (const std::exception& e) {
+      err = e.what();
+    }
+    sync(err);
+    return out;
+  }
+}
+
+namespace detail {
+// Strings are written as UTF-8; read with the file's character set, since HDF5 converts
+// between none (reading an ASCII string through a UTF-8 memory type fails).
+Id string_type(bool variable, std::size_t size, H5T_cset_t cset = H5T_CSET_UTF8);
+}  // namespace detail
 
 // Writes `path` atomically: `body` fills a fresh file at path + ".tmp", which is closed, synced and
 // renamed over `path`. Parent directories are created. On any failure the temp file is removed and
 // RuntimeFailure (or the body's exception) propagates; an existing `path` is left untouched.
-void write_atomically(const std::string& path, const std::function<void(File&)>& body);
+// With an MPI group every rank calls it: `body` runs on every rank against the parallel file,
+// then the root alone runs `root_body` on the closed file reopened serially (for what parallel
+// HDF5 cannot write, such as variable-length string datasets), syncs and renames it; every rank
+// returns or throws the same failure. Serially `body` writes everything and root_body is unused.
+void write_atomically(const std::string& path, const std::function<void(File&)>& body,
+                      const par::Comm& comm = par::Comm(),
+                      const std::function<void(File&)>& root_body = nullptr);
 
 // Renames a fully written temp file over `final_path` after syncing it to disk; throws
 // RuntimeFailure. Shared with the text outputs (XDMF) that need the same guarantee.

@@ -1,8 +1,8 @@
 #include "csph/io/snapshot.hpp"
 
+#include <algorithm>
 #include <type_traits>
 
-#include "csph/io/hdf5_file.hpp"
 #include "csph/version.hpp"
 
 namespace csph {
@@ -48,7 +48,11 @@ void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMet
   const std::uint64_t n = ps.n_owned();
   // Serial: this process owns all rows. Under MPI: offset = exclusive scan of n_owned, global =
   // its sum, and the same calls made collectively.
-  const h5::RowSlab slab = h5::RowSlab::serial(n);
+  const par::Comm& comm = f.comm();
+  const auto local = static_cast<std::int64_t>(n);
+  const h5::RowSlab slab = comm.is_mpi() ? h5::RowSlab{std::uint64_t(comm.exclusive_scan(local)), n,
+                                                       std::uint64_t(comm.sum(local))}
+                                         : h5::RowSlab::serial(n);
 
   f.write_attr(f.root(), "csph_file", std::string(kind_name(kind)));
   f.write_attr(f.root(), "csph_format", kFormatVersion);
@@ -70,11 +74,16 @@ void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMet
     f.write_attr(d, "description", std::string(s.description));
   }
 
+  if (!f.parallel()) write_materials(f, meta);
+}
+
+void write_materials(h5::File& f, const SnapshotMeta& meta) {
   const h5::Id materials = f.create_group(f.root(), "materials");
   f.write_strings(materials, "names", meta.material_names);
 }
 
-SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint) {
+SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint,
+                                const SlabOf& slab_of) {
   if (!f.has_attr(f.root(), "csph_file")) f.fail("not a csph snapshot or checkpoint");
   const std::string file_kind = f.read_attr_string(f.root(), "csph_file");
   if (as_checkpoint && file_kind != "checkpoint")
@@ -119,11 +128,17 @@ SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_ch
     present[k] = true;
   }
 
+  const auto global = static_cast<std::uint64_t>(n);
+  const h5::RowSlab slab = slab_of        ? slab_of(global)
+                           : f.parallel() ? even_slab(global, f.comm().rank(), f.comm().size())
+                                          : h5::RowSlab::serial(global);
+  if (slab.global != global || slab.offset + slab.local > global)
+    f.fail("cannot read rows [" + std::to_string(slab.offset) + ", " +
+           std::to_string(slab.offset + slab.local) + ") of " + std::to_string(n));
   for (int k = 0; k < kFieldCount; ++k)
     if (present[k]) ps.enable(k);
   ps.resize_owned(0);  // so that fields the file lacks are zero, not left-over values
-  ps.resize_owned(static_cast<std::size_t>(n));
-  const h5::RowSlab slab = h5::RowSlab::serial(static_cast<std::uint64_t>(n));
+  ps.resize_owned(static_cast<std::size_t>(slab.local));
   for (int k = 0; k < kFieldCount; ++k) {
     if (!present[k]) continue;
     const FieldSpec& s = kFieldTable[k];
@@ -138,15 +153,28 @@ SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_ch
 
 }  // namespace io_detail
 
-void write_snapshot(const std::string& path, const ParticleStore& ps, const SnapshotMeta& meta) {
-  h5::write_atomically(path, [&](h5::File& f) {
-    io_detail::write_particle_file(f, ps, meta, io_detail::FileKind::snapshot);
-  });
+h5::RowSlab even_slab(std::uint64_t global, int rank, int size) {
+  const auto p = static_cast<std::uint64_t>(size), r = static_cast<std::uint64_t>(rank);
+  const std::uint64_t base = global / p, extra = global % p;
+  return {r * base + std::min(r, extra), base + (r < extra ? 1 : 0), global};
 }
 
-SnapshotMeta read_snapshot(const std::string& path, ParticleStore& ps) {
-  const h5::File f = h5::File::open_read(path);
-  return io_detail::read_particle_file(f, ps, false);
+void write_snapshot(const std::string& path, const ParticleStore& ps, const SnapshotMeta& meta,
+                    const par::Comm& comm) {
+  h5::write_atomically(
+      path,
+      [&](h5::File& f) {
+        io_detail::write_particle_file(f, ps, meta, io_detail::FileKind::snapshot);
+      },
+      comm, [&](h5::File& f) { io_detail::write_materials(f, meta); });
+}
+
+SnapshotMeta read_snapshot(const std::string& path, ParticleStore& ps, const par::Comm& comm,
+                           const SlabOf& slab_of) {
+  const h5::File f = h5::File::open_read(path, comm);
+  SnapshotMeta meta;
+  f.guard([&] { meta = io_detail::read_particle_file(f, ps, false, slab_of); });
+  return meta;
 }
 
 }  // namespace csph

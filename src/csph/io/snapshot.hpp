@@ -10,10 +10,17 @@
 //                    string attributes "unit" and "description"
 //   /materials/names material names, index = material id (variable-length UTF-8 strings)
 // Only owned particles [0, n_owned) are written; ghosts never are.
+//
+// Under MPI (a par::Comm with is_mpi()) every rank of the group makes the call: the file is one
+// parallel HDF5 file of the same layout, rank r's owned rows at offset = the sum of n_owned over
+// the ranks below r (docs/parallel.md, I/O). A reading rank gets a contiguous slab of the rows.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "csph/io/hdf5_file.hpp"
+#include "csph/parallel/comm.hpp"
 #include "csph/particles/store.hpp"
 
 namespace csph {
@@ -26,17 +33,22 @@ struct SnapshotMeta {
 };
 
 // Writes every enabled field with output = true, atomically (path + ".tmp", then rename; parent
-// directories are created). Throws RuntimeFailure on a write failure.
-void write_snapshot(const std::string& path, const ParticleStore& ps, const SnapshotMeta& meta);
+// directories are created). Throws RuntimeFailure on a write failure (on every rank under MPI).
+// `meta` must be the same on every rank.
+void write_snapshot(const std::string& path, const ParticleStore& ps, const SnapshotMeta& meta,
+                    const par::Comm& comm = par::Comm());
 
-// Reads a snapshot (or checkpoint) written by write_snapshot into `ps`: resize_owned to the
-// stored count, enables on-demand fields present in the file and fills every field the file holds
-// (fields it lacks are zero). Throws InputError for a missing, unreadable or non-csph file.
-SnapshotMeta read_snapshot(const std::string& path, ParticleStore& ps);
+// The rows a reading rank takes from a file of `global` rows (offset, local, global).
+using SlabOf = std::function<h5::RowSlab(std::uint64_t global)>;
+// The even split: rank r of p reads a contiguous block, the first global % p ranks one row more.
+h5::RowSlab even_slab(std::uint64_t global, int rank, int size);
 
-namespace h5 {
-class File;
-}
+// Reads a snapshot (or checkpoint) written by write_snapshot into `ps`: resize_owned to this rank's
+// rows (serial: all; under MPI: slab_of(global), by default even_slab), enables on-demand fields
+// present in the file and fills every field the file holds (fields it lacks are zero). Throws
+// InputError for a missing, unreadable or non-csph file.
+SnapshotMeta read_snapshot(const std::string& path, ParticleStore& ps,
+                           const par::Comm& comm = par::Comm(), const SlabOf& slab_of = nullptr);
 
 // Shared by snapshots and checkpoints; not for other callers.
 namespace io_detail {
@@ -48,13 +60,17 @@ inline constexpr std::int64_t kFormatVersion = 1;
 // output plus every evolved, rate and list field for checkpoints.
 bool writes_field(int k, FileKind kind);
 
-// Root attributes, /particles and /materials into an open file.
+// Root attributes, /particles and, serially, /materials into an open file (under MPI the root
+// adds /materials with write_materials after the parallel close: a variable-length string list).
 void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMeta& meta,
                          FileKind kind);
+void write_materials(h5::File& f, const SnapshotMeta& meta);
 
-// Reads the root attributes, /particles and /materials. With `as_checkpoint`, the file must be a
-// checkpoint and hold every evolved and rate field that is always present or enabled in `ps`.
-SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint);
+// Reads the root attributes, /particles (the rows of slab_of(n), all when serial and null) and
+// /materials. With `as_checkpoint`, the file must be a checkpoint and hold every evolved and rate
+// field that is always present or enabled in `ps`.
+SnapshotMeta read_particle_file(const h5::File& f, ParticleStore& ps, bool as_checkpoint,
+                                const SlabOf& slab_of = nullptr);
 
 }  // namespace io_detail
 }  // namespace csph
