@@ -11,6 +11,8 @@
 #include "csph/io/checkpoint.hpp"
 #include "csph/io/hdf5_file.hpp"
 #include "csph/io/snapshot.hpp"
+#include "csph/parallel/comm.hpp"
+#include "csph/simulation/run_wide.hpp"
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
 
@@ -42,6 +44,7 @@ int checkpoint_threads(const std::string& path) {
 }  // namespace
 
 void Simulation::log(const std::string& line) {
+  if (!par::Comm::world().root()) return;  // the root writes the log (its lines are run-wide)
   if (log_.is_open())
     log_ << line << '\n' << std::flush;
   else
@@ -50,6 +53,27 @@ void Simulation::log(const std::string& line) {
 
 void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   out_dir_ = dir;
+  const par::Comm& comm = par::Comm::world();
+  const auto counts = comm.allgather(static_cast<std::int64_t>(ps_.n_owned()));
+  if (!comm.is_mpi()) return open_run_dir_files(dir, restarting, counts);
+  // The root alone writes the run directory's files; its failure is every rank's.
+  std::exception_ptr mine;
+  std::string err;
+  if (comm.root()) {
+    try {
+      open_run_dir_files(dir, restarting, counts);
+    } catch (const std::exception& e) {
+      mine = std::current_exception();
+      err = e.what();
+    }
+  }
+  const std::string first = comm.agree_failure(err);
+  if (mine) std::rethrow_exception(mine);
+  if (!first.empty()) throw InputError(first);
+}
+
+void Simulation::open_run_dir_files(const std::string& dir, bool restarting,
+                                    const std::vector<std::int64_t>& counts) {
   std::error_code ec;
   for (const char* sub : {"snapshots", "checkpoints"})
     if (!ec) fs::create_directories(fs::path(dir) / sub, ec);
@@ -87,8 +111,12 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   }
   log(fmt::format("csph {} (git {}), build: {}", build::version, build::git, build::flags));
   log(fmt::format("deck: {}  title: {}", cfg_.deck_path, cfg_.meta.title));
-  log(fmt::format("threads: {}  ranks: 1  particles: {}  bytes/particle (fields): {}",
-                  omp_get_max_threads(), ps_.n_owned(), ps_.bytes_per_particle()));
+  std::int64_t n_all = 0;
+  std::string per_rank;
+  for (const auto n : counts) n_all += n, per_rank += fmt::format(" {}", n);
+  log(fmt::format("threads: {}  ranks: {}  particles: {}  bytes/particle (fields): {}",
+                  omp_get_max_threads(), counts.size(), n_all, ps_.bytes_per_particle()));
+  if (counts.size() > 1) log("particles per rank:" + per_rank);
   for (std::size_t m = 0; m < cfg_.materials.size(); ++m)
     log(fmt::format("material {} '{}': eos {} ({})", m, cfg_.materials[m].def.name,
                     cfg_.materials[m].def.eos, cfg_.materials[m].def.source));
@@ -99,7 +127,7 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
     return;
   }
   log(fmt::format("restart from {} at t = {} us, step {}", last_checkpoint_, t_, step_));
-  const int ck_threads = checkpoint_threads(last_checkpoint_);
+  const int ck_threads = checkpoint_threads(last_checkpoint_);  // the root's serial read
   if (ck_threads > 0 && ck_threads != omp_get_max_threads()) {
     const std::string note = fmt::format(
         "note: the checkpoint was written with {} threads, this run has {}: the continuation is "
@@ -115,57 +143,82 @@ void Simulation::write_snapshot_now() {
   PhaseTimer::Scope s(timer_, ph);
   update_materials();  // p, c, T consistent with the corrected state
   const std::string rel = fmt::format("snapshots/snap_{:06}.h5", snapshot_index_);
-  write_snapshot((fs::path(out_dir_) / rel).string(), ps_, make_meta(*this));
-  xdmf_->add(rel, t_, ps_.n_owned(), ps_);
-  xdmf_->write();
+  const par::Comm& comm = par::Comm::world();
+  write_snapshot((fs::path(out_dir_) / rel).string(), ps_, make_meta(*this), comm);
+  const auto n_all = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(ps_.n_owned())));
+  std::string err;
+  if (comm.root()) {  // the XDMF series is the root's (open_run_dir_files)
+    try {
+      xdmf_->add(rel, t_, n_all, ps_);
+      xdmf_->write();
+    } catch (const std::exception& e) {
+      err = e.what();
+    }
+  }
+  if (const std::string first = comm.agree_failure(err); !first.empty())
+    throw RuntimeFailure(first);
   ++snapshot_index_;
   log(fmt::format("snapshot {} at t = {:.6g} us (step {})", rel, t_, step_));
 }
 
 void Simulation::write_checkpoint_file(const std::string& path) {
+  // Run-wide values (run_wide.hpp): sums of the ranks' parts, minima of the health figures.
+  const par::Comm& comm = par::Comm::world();
+  const Totals initial = sum_over(comm, initial_);
+  const RemovedLedger removed = sum_over(comm, removed_);
+  const Vec3 wall = sum_over(comm, wall_impulse_);
+  std::vector<double> min_energy = min_energy_;
+  comm.min_in_place(min_energy);
   CheckpointState st;
   st.scalars = {{"time", t_},
                 {"dt", dt_},
                 {"dt_vote_prev", dt_vote_prev_},
                 {"next_every", next_every_},
                 {"next_ckpt_time", next_ckpt_time_},
-                {"initial_mass", initial_.mass},
-                {"initial_px", initial_.momentum.x},
-                {"initial_py", initial_.momentum.y},
-                {"initial_pz", initial_.momentum.z},
-                {"initial_kinetic", initial_.kinetic},
-                {"initial_internal", initial_.internal},
-                {"removed_mass", removed_.removed.mass},
-                {"removed_px", removed_.removed.momentum.x},
-                {"removed_py", removed_.removed.momentum.y},
-                {"removed_pz", removed_.removed.momentum.z},
-                {"removed_kinetic", removed_.removed.kinetic},
-                {"removed_internal", removed_.removed.internal},
-                {"wall_ix", wall_impulse_.x},
-                {"wall_iy", wall_impulse_.y},
-                {"wall_iz", wall_impulse_.z},
-                {"min_pair_ratio", min_pair_ratio_}};
+                {"initial_mass", initial.mass},
+                {"initial_px", initial.momentum.x},
+                {"initial_py", initial.momentum.y},
+                {"initial_pz", initial.momentum.z},
+                {"initial_kinetic", initial.kinetic},
+                {"initial_internal", initial.internal},
+                {"removed_mass", removed.removed.mass},
+                {"removed_px", removed.removed.momentum.x},
+                {"removed_py", removed.removed.momentum.y},
+                {"removed_pz", removed.removed.momentum.z},
+                {"removed_kinetic", removed.removed.kinetic},
+                {"removed_internal", removed.removed.internal},
+                {"wall_ix", wall.x},
+                {"wall_iy", wall.y},
+                {"wall_iz", wall.z},
+                {"min_pair_ratio", comm.min(min_pair_ratio_)}};
   for (std::size_t k = 0; k < min_energy_.size(); ++k)
-    st.scalars[fmt::format("min_energy_{}", k)] = min_energy_[k];
+    st.scalars[fmt::format("min_energy_{}", k)] = min_energy[k];
   st.integers = {{"step", step_},
                  {"snapshot_index", static_cast<std::int64_t>(snapshot_index_)},
                  {"next_time_index", static_cast<std::int64_t>(next_time_index_)},
-                 {"particles_initial", static_cast<std::int64_t>(particles_initial_)},
-                 {"removed_count", removed_.count},
-                 {"removed_escaped", removed_.escaped},
-                 {"pairs_total", pairs_total_},
+                 {"particles_initial", comm.sum(static_cast<std::int64_t>(particles_initial_))},
+                 {"removed_count", removed.count},
+                 {"removed_escaped", removed.escaped},
+                 {"pairs_total", comm.sum(pairs_total_)},
                  {"threads", omp_get_max_threads()}};
+  if (comm.is_mpi()) st.integers["ranks"] = comm.size();
+  // Replicated state, the same on every rank; the file takes rank 0's. TODO(parallel layer): the
+  // probes' tracked ids, the vote's limiter and the detonator records must be run-wide (chosen
+  // over all ranks) before a checkpoint; today each rank fills them from its own particles.
   st.strings = {{"probes", probes_.save_state()},
                 {"vote_limiter", vote_.limiter},
                 {"detonators", detonator_state()}};
   // The checkpoint holds the list's build state (position_build, smoothing_length_build), from
   // which the restarted run rebuilds the same list (restore_list): no forced rebuild here.
-  write_checkpoint(path, ps_, make_meta(*this), st);
+  write_checkpoint(path, ps_, make_meta(*this), st, comm);
   last_checkpoint_ = path;
 }
 
 void Simulation::initialize_from_checkpoint(const std::string& path) {
-  LoadedCheckpoint ck = read_checkpoint(path, ps_);
+  // Under MPI each rank reads a slab of the rows: its own when the writer had as many ranks, else
+  // an even split that the decomposition migrates to the owners.
+  const par::Comm& comm = par::Comm::world();
+  LoadedCheckpoint ck = read_checkpoint(path, ps_, comm);
   const auto& s = ck.state.scalars;
   const auto& n = ck.state.integers;
   auto S = [&](const char* k) {
@@ -209,6 +262,13 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   // Checkpoints written before run.escape_radius existed hold no escaped count: none escaped.
   if (auto it = n.find("removed_escaped"); it != n.end()) removed_.escaped = it->second;
   pairs_total_ = I("pairs_total");
+  if (!comm.root()) {  // the root holds the run-wide sums (run_wide.hpp)
+    initial_ = {};
+    removed_ = {};
+    wall_impulse_ = {};
+    particles_initial_ = 0;
+    pairs_total_ = 0;
+  }
   I("threads");  // required; open_run_dir compares it with this run's thread count
   for (const auto& m : materials_)
     for (int f : m->required_fields()) ps_.enable(f);
@@ -221,8 +281,10 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
     load_detonator_state(it->second);
   if (auto it = ck.state.strings.find("vote_limiter"); it != ck.state.strings.end())
     vote_.limiter = it->second;
-  // Same list as the writing run; a checkpoint without build state forces a rebuild.
-  force_rebuild_ = !restore_list();
+  // Same list as the writing run; a checkpoint without build state forces a rebuild, and so does
+  // one written by another rank count (TODO(parallel layer): migrate the slab to its owners first).
+  const auto writer_ranks = n.count("ranks") ? n.at("ranks") : std::int64_t{1};
+  force_rebuild_ = (comm.size() > 1 && writer_ranks != comm.size()) || !restore_list();
   if (force_rebuild_) find_ranges();  // valid for the steps before that rebuild (removal)
   last_checkpoint_ = path;            // named by a failure before this run writes its own
 }

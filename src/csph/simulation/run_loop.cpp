@@ -11,8 +11,11 @@
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <numeric>
 
+#include "csph/parallel/comm.hpp"
 #include "csph/simulation/packing_report.hpp"
+#include "csph/simulation/run_wide.hpp"
 #include "csph/simulation/simulation.hpp"
 #include "csph/version.hpp"
 
@@ -96,9 +99,10 @@ RunStatus Simulation::run(const std::string& out_dir) {
   const double t_end = cfg_.run.t_end;
   const double eps_t = 1e-12 * std::max(1.0, t_end);
   const double t_start = t_;
+  const par::Comm& comm = par::Comm::world();
   wall_start_ = wall_seconds();
   double last_progress = wall_start_, last_ckpt_wall = wall_start_;
-  const bool tty = isatty(2);
+  const bool tty = comm.root() && isatty(2);
   RunStatus status = RunStatus::completed;
   std::string message;
   auto checkpoint = [&]() {
@@ -157,34 +161,44 @@ RunStatus Simulation::run(const std::string& out_dir) {
         ckpt = true;
         next_ckpt_time_ = next_multiple(t_, o.checkpoint_every, eps_t);
       }
-      if (o.checkpoint_every_minutes > 0 &&
-          now - last_ckpt_wall > 60.0 * o.checkpoint_every_minutes)
-        ckpt = true;
-      const bool interrupted = g_signal.load() != 0 && !done;
+      // The wall clock, a signal and the progress line are each rank's own; what they trigger
+      // (a collective checkpoint, a run-wide count) is decided together, by any rank.
+      std::vector<std::int64_t> flags = {
+          o.checkpoint_every_minutes > 0 &&
+              now - last_ckpt_wall > 60.0 * o.checkpoint_every_minutes,
+          g_signal.load() != 0, now - last_progress >= o.progress_every_seconds};
+      comm.sum_in_place(flags);
+      if (flags[0] > 0) ckpt = true;
+      const bool interrupted = flags[1] > 0 && !done;
       if (ckpt && !done && !interrupted) checkpoint();
-      if (now - last_progress >= o.progress_every_seconds || done || interrupted) {
+      if (flags[2] > 0 || done || interrupted) {
         last_progress = now;
         const double el = now - wall_start_;
-        const double rate = el > 0 ? static_cast<double>(particle_steps_) / el : 0;
+        const double steps_all = static_cast<double>(comm.sum(particle_steps_));
+        const auto n_all = comm.sum(static_cast<std::int64_t>(ps_.n_owned()));
+        const double rate = el > 0 ? steps_all / el : 0;
         const double eta = t_ > t_start ? el * (t_end - t_) / (t_ - t_start) : -1.0;
         const std::string line = fmt::format(
             "step {:>8}  t {:.4g}/{:.4g} us  dt {:.3e} ({})  N {}  ETA {}  {:.3g} particle-steps/s",
-            step_, t_, t_end, dt_, vote_.limiter, ps_.n_owned(), hms(eta), rate);
+            step_, t_, t_end, dt_, vote_.limiter, n_all, hms(eta), rate);
         if (tty)
           fmt::print(stderr, "\r{}   ", line);
-        else
+        else if (comm.root())
           fmt::print(stderr, "{}\n", line);
         log(line);
       }
       if (interrupted) {
         checkpoint();
         status = RunStatus::interrupted;
+        const auto sig = comm.max(std::int64_t{g_signal.load()});
         message = fmt::format("interrupted by signal {} at t = {:.6g} us (step {}); checkpoint {}",
-                              g_signal.load(), t_, step_, last_checkpoint_);
+                              sig, t_, step_, last_checkpoint_);
         break;
       }
     }
   } catch (const std::exception& e) {
+    // Every rank is here together: I/O failures are agreed (h5::File), and so must be those of
+    // step() (TODO(parallel layer): agree on check_state and the other step failures).
     status = RunStatus::failed;
     message = dynamic_cast<const RuntimeFailure*>(&e) != nullptr
                   ? std::string(e.what())
@@ -196,7 +210,8 @@ RunStatus Simulation::run(const std::string& out_dir) {
   wall_run_ = wall_seconds() - wall_start_;
   if (!message.empty()) {
     log(message);
-    fmt::print(stderr, "{}{}\n", status == RunStatus::failed ? "runtime failure: " : "", message);
+    if (comm.root())
+      fmt::print(stderr, "{}{}\n", status == RunStatus::failed ? "runtime failure: " : "", message);
   }
   log(fmt::format("finished: status {}, t = {:.6g} us, {} steps, {:.3g} s wall",
                   status_name(status), t_, step_, wall_run_));
@@ -218,10 +233,32 @@ void Simulation::record_failure_at_start(const std::string& out_dir, const std::
 
 void Simulation::write_summary(RunStatus st, const std::string& message) const {
   using nlohmann::json;
-  const Totals now = compute_totals(ps_);
-  const Totals& r = removed_.removed;
-  const double m0 = initial_.mass;
-  const double e0 = initial_.energy();
+  // Run-wide values first, on every rank (run_wide.hpp); then the root writes the file.
+  const par::Comm& comm = par::Comm::world();
+  const Totals now = sum_over(comm, compute_totals(ps_));
+  const RemovedLedger removed = sum_over(comm, removed_);
+  const Totals initial = sum_over(comm, initial_);
+  const Vec3 wall_impulse = sum_over(comm, wall_impulse_);
+  const auto rank_particles = comm.allgather(static_cast<std::int64_t>(ps_.n_owned()));
+  const auto rank_ghosts = comm.allgather(static_cast<std::int64_t>(ps_.size() - ps_.n_owned()));
+  const std::int64_t particles_final = comm.sum(static_cast<std::int64_t>(ps_.n_owned()));
+  const std::int64_t particles_initial = comm.sum(static_cast<std::int64_t>(particles_initial_));
+  const std::int64_t pairs_total = comm.sum(pairs_total_);
+  const double particle_steps = static_cast<double>(comm.sum(particle_steps_));
+  const double wall_run = comm.max(wall_run_);
+  const double min_pair_ratio = comm.min(min_pair_ratio_);
+  std::vector<double> min_energy = min_energy_;
+  comm.min_in_place(min_energy);
+  // Per phase, the slowest rank's seconds (every rank times the same phases in the same order).
+  std::vector<double> phase_seconds = timer_.seconds();
+  const bool same_phases =
+      comm.min(double(phase_seconds.size())) == comm.max(double(phase_seconds.size()));
+  if (same_phases) comm.max_in_place(phase_seconds);
+  const auto peak = comm.allgather(static_cast<std::int64_t>(peak_rss_bytes()));
+  if (!comm.root()) return;
+  const Totals& r = removed.removed;
+  const double m0 = initial.mass;
+  const double e0 = initial.energy();
   // A run that starts with E0 = 0 (an explosive at rest, e = 0) is measured against the kinetic
   // energy it produced.
   const double escale = std::max({std::abs(e0), now.kinetic + r.kinetic, 1e-300});
@@ -235,20 +272,27 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   j["t"] = t_;
   j["t_end"] = cfg_.run.t_end;
   j["steps"] = step_;
-  j["particles_initial"] = particles_initial_;
-  j["particles_final"] = ps_.n_owned();
-  j["particles_removed"] = removed_.count;  // expanded (E75, E91) and escaped (E92)
-  j["particles_removed_escaped"] = removed_.escaped;
+  j["particles_initial"] = particles_initial;
+  j["particles_final"] = particles_final;
+  j["particles_removed"] = removed.count;  // expanded (E75, E91) and escaped (E92)
+  j["particles_removed_escaped"] = removed.escaped;
   j["threads"] = omp_get_max_threads();
-  j["ranks"] = 1;
-  j["wall_seconds"] = wall_run_;
-  j["particle_steps_per_second"] =
-      wall_run_ > 0 ? static_cast<double>(particle_steps_) / wall_run_ : 0.0;
+  j["ranks"] = comm.size();
+  if (comm.size() > 1) {
+    // E130: the particle imbalance max_r N_r / mean_r N_r. TODO(parallel layer): the imbalance
+    // of the measured load and the MPI halo sizes, beside these counts.
+    const auto n_max = *std::max_element(rank_particles.begin(), rank_particles.end());
+    j["rank_particles"] = rank_particles;
+    j["rank_ghosts"] = rank_ghosts;  // every ghost: symmetry and periodic images and MPI halo
+    j["particle_imbalance"] =
+        particles_final > 0 ? double(n_max) * comm.size() / double(particles_final) : 1.0;
+  }
+  j["wall_seconds"] = wall_run;
+  j["particle_steps_per_second"] = wall_run > 0 ? particle_steps / wall_run : 0.0;
   j["neighbour_rebuilds"] = rebuilds_;
-  j["interacting_pairs_total"] = pairs_total_;
+  j["interacting_pairs_total"] = pairs_total;
   json ph = json::object();
-  for (std::size_t k = 0; k < timer_.names().size(); ++k)
-    ph[timer_.names()[k]] = timer_.seconds()[k];
+  for (std::size_t k = 0; k < timer_.names().size(); ++k) ph[timer_.names()[k]] = phase_seconds[k];
   j["phase_seconds"] = ph;
   json c;
   c["mass_relative_error"] = std::abs(now.mass + r.mass - m0) / m0;
@@ -264,9 +308,9 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
     if (norm(u) > 1e-9) basis.push_back((1.0 / norm(u)) * u);
   }
   Vec3 j_wall{};
-  for (const Vec3& e : basis) j_wall += dot(wall_impulse_, e) * e;
-  c["momentum_abs_change"] = norm(now.momentum + r.momentum - initial_.momentum - j_wall);
-  c["boundary_impulse"] = {wall_impulse_.x, wall_impulse_.y, wall_impulse_.z};
+  for (const Vec3& e : basis) j_wall += dot(wall_impulse, e) * e;
+  c["momentum_abs_change"] = norm(now.momentum + r.momentum - initial.momentum - j_wall);
+  c["boundary_impulse"] = {wall_impulse.x, wall_impulse.y, wall_impulse.z};
   c["energy_relative_error"] = std::abs(now.energy() + r.energy() - e0) / escale;
   c["energy_initial"] = e0;
   c["energy_final"] = now.energy();
@@ -293,13 +337,14 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   }
   if (!model_.metrics.empty()) j["packing"] = packing_json(cfg_, model_);
   json hl;
-  hl["closest_pair_over_spacing"] = min_pair_ratio_ < 1e300 ? min_pair_ratio_ : 0.0;  // E105
+  hl["closest_pair_over_spacing"] = min_pair_ratio < 1e300 ? min_pair_ratio : 0.0;  // E105
   json me = json::object();
-  for (std::size_t k = 0; k < min_energy_.size() && k < cfg_.materials.size(); ++k)
-    me[cfg_.materials[k].def.name] = min_energy_[k];
+  for (std::size_t k = 0; k < min_energy.size() && k < cfg_.materials.size(); ++k)
+    me[cfg_.materials[k].def.name] = min_energy[k];
   hl["min_specific_energy"] = me;
   j["health"] = hl;
-  j["memory_peak_bytes"] = peak_rss_bytes();
+  // The run's memory: the sum over ranks of each one's peak.
+  j["memory_peak_bytes"] = std::accumulate(peak.begin(), peak.end(), std::int64_t{0});
   j["bytes_per_particle_fields"] = ps_.bytes_per_particle();
   // Written atomically, so that a reader never sees half a file; invalid UTF-8 (a deck path
   // from argv) is replaced rather than thrown on. Non-finite numbers (a failed run) are null.

@@ -140,7 +140,9 @@ class Simulation {
   std::vector<double> min_energy_;  // per material id, MJ/kg
 
   // run.cpp
-  void open_run_dir(const std::string& dir, bool restarting);
+  void open_run_dir(const std::string& dir, bool restarting);  // every rank; the root's files
+  void open_run_dir_files(const std::string& dir, bool restarting,
+                          const std::vector<std::int64_t>& rank_particles);
   void write_snapshot_now();
   void write_summary(RunStatus st, const std::string& message) const;
   void log(const std::string& line);
