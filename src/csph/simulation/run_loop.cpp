@@ -279,7 +279,7 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   j["threads"] = omp_get_max_threads();
   j["ranks"] = comm.size();
   if (comm.size() > 1) {
-    // E130: the particle imbalance max_r N_r / mean_r N_r. TODO(parallel layer): the imbalance
+    // E132: the particle imbalance max_r N_r / mean_r N_r. TODO(parallel layer): the imbalance
     // of the measured load and the MPI halo sizes, beside these counts.
     const auto n_max = *std::max_element(rank_particles.begin(), rank_particles.end());
     j["rank_particles"] = rank_particles;
