@@ -100,6 +100,12 @@ RunStatus Simulation::run(const std::string& out_dir) {
   const double eps_t = 1e-12 * std::max(1.0, t_end);
   const double t_start = t_;
   const par::Comm& comm = par::Comm::world();
+  // Every rank samples the probes (their state stays the same everywhere); the root's rows go to
+  // probes.csv. TODO(parallel layer): a probe's values from the rank that owns its particle
+  // (today a rank that does not own it writes nan), and the tracked particles chosen over all
+  // ranks (ProbeSet::init).
+  std::ostream discard(nullptr);
+  std::ostream& probe_rows = probes_csv_.is_open() ? probes_csv_ : discard;
   wall_start_ = wall_seconds();
   double last_progress = wall_start_, last_ckpt_wall = wall_start_;
   const bool tty = comm.root() && isatty(2);
@@ -123,7 +129,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
              o.snapshot_times[next_time_index_] <= eps_t)
         ++next_time_index_;
       write_snapshot_now();  // initial state
-      if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_, true);
+      if (!probes_.empty()) probes_.sample(t_, ps_, probe_rows, true);
     }
     while (t_ < t_end - eps_t) {
       // max_steps counts from the start of the run, not of this process, so that a restarted
@@ -141,7 +147,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
       }
       step();
       particle_steps_ += static_cast<std::int64_t>(ps_.n_owned());
-      if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_);
+      if (!probes_.empty()) probes_.sample(t_, ps_, probe_rows);
       bool snap = false;
       while (next_time_index_ < o.snapshot_times.size() &&
              o.snapshot_times[next_time_index_] <= t_ + eps_t) {
