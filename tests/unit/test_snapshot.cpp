@@ -290,6 +290,40 @@ TEST(Snapshot, OverwriteAndReadBack) {
   for (const Vec3& a : back[F::acceleration]) EXPECT_EQ(norm2(a), 0.0);  // not in snapshots
 }
 
+TEST(Snapshot, ReadsASlabOfRows) {
+  TmpDir dir;
+  const std::string path = dir / "snap.h5";
+  const ParticleStore ps = make_store(250);
+  write_snapshot(path, ps, make_meta());
+  ParticleStore back;
+  read_snapshot(path, back, par::Comm(), [](std::uint64_t n) { return h5::RowSlab{37, 100, n}; });
+  ASSERT_EQ(back.n_owned(), 100u);
+  EXPECT_EQ(0, std::memcmp(back[F::velocity].data(), ps[F::velocity].data() + 37, 100 * 24));
+  EXPECT_EQ(0, std::memcmp(back[F::id].data(), ps[F::id].data() + 37, 100 * 8));
+  EXPECT_THROW(read_snapshot(path, back, par::Comm(),
+                             [](std::uint64_t n) {
+                               return h5::RowSlab{200, 51, n};
+                             }),
+               InputError);
+}
+
+TEST(Snapshot, EvenSlabsSplitTheRowsContiguously) {
+  for (std::uint64_t n : {0u, 1u, 7u, 250u, 1001u})
+    for (int p = 1; p <= 5; ++p) {
+      std::uint64_t next = 0, lo = n, hi = 0;
+      for (int r = 0; r < p; ++r) {
+        const h5::RowSlab s = even_slab(n, r, p);
+        EXPECT_EQ(s.offset, next) << n << " " << p << " " << r;
+        EXPECT_EQ(s.global, n);
+        next += s.local;
+        lo = std::min(lo, s.local);
+        hi = std::max(hi, s.local);
+      }
+      EXPECT_EQ(next, n);
+      EXPECT_LE(hi - lo, 1u);
+    }
+}
+
 TEST(Snapshot, EmptyStore) {
   TmpDir dir;
   ParticleStore ps;
