@@ -379,3 +379,26 @@ TEST(ParallelIo, FailureOnOneRankIsAnExceptionOnEveryRank) {
   // The group is still in step: a collective write afterwards succeeds.
   EXPECT_NO_THROW(write_snapshot(dir / "after.h5", ps, make_meta(), world));
 }
+
+TEST(ParallelIo, AttributesTakeRankZerosValue) {
+  const Comm& world = Comm::world();
+  const SharedDir dir;
+  const std::string p = dir / "attr.h5";
+  const auto write = [&] {
+    h5::write_atomically(
+        p, [&](h5::File& f) { f.write_attr(f.root(), "rank", std::int64_t{world.rank()}); }, world);
+  };
+#ifdef NDEBUG
+  write();
+  if (world.root()) {
+    const h5::File f = h5::File::open_read(p);
+    EXPECT_EQ(f.read_attr_i64(f.root(), "rank"), 0);
+  }
+#else
+  // A debug build names the missing reduction instead.
+  if (world.size() == 1)
+    EXPECT_NO_THROW(write());
+  else
+    expect_everywhere<RuntimeFailure>(write, "'rank' differs between ranks");
+#endif
+}
