@@ -102,8 +102,8 @@ RunStatus Simulation::run(const std::string& out_dir) {
   const par::Comm& comm = par::Comm::world();
   // Every rank samples the probes (their state stays the same everywhere); the root's rows go to
   // probes.csv. TODO(parallel layer): a probe's values from the rank that owns its particle
-  // (today a rank that does not own it writes nan), and the tracked particles chosen over all
-  // ranks (ProbeSet::init).
+  // (today the root writes nan for a particle another rank owns), and the tracked particles chosen
+  // over all ranks (ProbeSet::init).
   std::ostream discard(nullptr);
   std::ostream& probe_rows = probes_csv_.is_open() ? probes_csv_ : discard;
   wall_start_ = wall_seconds();
