@@ -8,8 +8,9 @@
 //
 // A File opened with an MPI group (par::Comm::is_mpi()) is parallel HDF5 (docs/parallel.md, I/O):
 // the file access list is MPI-IO and the transfer list collective, so every rank of the group makes
-// every call of this class, in the same order, each with its own slab. Attributes and string lists
-// are metadata: every rank writes the root's value (a debug build checks that they agree). Each
+// every call of this class, in the same order, each with its own slab. Attributes are metadata:
+// every rank writes rank 0's value (a debug build checks that they agree); string-list datasets
+// are written by the root alone (write_atomically's root_body). Each
 // call is a step of the file's collective sequence: the ranks agree on failure before it (a rank
 // that failed in the caller's code between two calls stops the others there) and after it (a rank
 // on which HDF5 failed), so that a failure on one rank is an exception on every rank, never a hang.
