@@ -131,13 +131,14 @@ Id transfer_list(const File& f) {
 File File::create(const std::string& path, const par::Comm& comm) {
   quiet_hdf5_errors();
   File f(path, true, comm);
+  // Each rank's own property lists are agreed on before the collective create.
+  const Id fapl = f.op([&] { return access_list(f); });
   f.op([&] {
-    const Id fapl = access_list(f);
     f.file_ = Id(f.check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
                          "cannot create HDF5 file"),
                  H5Fclose);
-    f.dxpl_ = transfer_list(f);
   });
+  f.dxpl_ = f.op([&] { return transfer_list(f); });
   return f;
 }
 
@@ -149,13 +150,13 @@ File File::open_read(const std::string& path, const par::Comm& comm) {
     if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such file");
     if (H5Fis_hdf5(path.c_str()) <= 0) f.fail("not an HDF5 file");
   });
-  // The checks above agreed first: H5Fopen is collective under MPI.
+  // The checks above and the access list are agreed on first: H5Fopen is collective under MPI.
+  const Id fapl = f.op([&] { return access_list(f); });
   f.op([&] {
-    const Id fapl = access_list(f);
     f.file_ =
         Id(f.check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl), "cannot open HDF5 file"), H5Fclose);
-    f.dxpl_ = transfer_list(f);
   });
+  f.dxpl_ = f.op([&] { return transfer_list(f); });
   return f;
 }
 
@@ -243,25 +244,27 @@ std::string File::root_value(const std::string& mine, const std::string& name) c
   return r;
 }
 
+// The value is agreed on in a step of its own: a rank that fails its check must not leave the
+// others creating the attribute (collective metadata) without it.
 void File::write_attr(hid_t obj, const std::string& name, double v) const {
+  const double w = op([&] { return from_bytes<double>(root_value(bytes_of(v), name)); });
   op([&] {
-    const double w = from_bytes<double>(root_value(bytes_of(v), name));
     write_scalar_attr(*this, obj, name, H5T_NATIVE_DOUBLE,
                       [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_DOUBLE, &w); });
   });
 }
 
 void File::write_attr(hid_t obj, const std::string& name, std::int64_t v) const {
+  const auto w = op([&] { return from_bytes<std::int64_t>(root_value(bytes_of(v), name)); });
   op([&] {
-    const auto w = from_bytes<std::int64_t>(root_value(bytes_of(v), name));
     write_scalar_attr(*this, obj, name, H5T_NATIVE_INT64,
                       [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_INT64, &w); });
   });
 }
 
 void File::write_attr(hid_t obj, const std::string& name, const std::string& v) const {
+  const std::string w = op([&] { return root_value(v, name); });
   op([&] {
-    const std::string w = root_value(v, name);
     const Id t = vl_string_type();
     const char* p = w.c_str();
     write_scalar_attr(*this, obj, name, t, [&](hid_t a) { return H5Awrite(a, t, &p); });
