@@ -139,7 +139,7 @@ void Simulation::open_run_dir_files(const std::string& dir, bool restarting,
 }
 
 void Simulation::write_snapshot_now() {
-  static const int ph = timer_.phase("output");
+  const int ph = timer_.phase("output");  // per Simulation (not static: a second one has its own)
   PhaseTimer::Scope s(timer_, ph);
   update_materials();  // p, c, T consistent with the corrected state
   const std::string rel = fmt::format("snapshots/snap_{:06}.h5", snapshot_index_);

@@ -112,7 +112,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
   RunStatus status = RunStatus::completed;
   std::string message;
   auto checkpoint = [&]() {
-    static const int ph = timer_.phase("output");
+    const int ph = timer_.phase("output");
     PhaseTimer::Scope s(timer_, ph);
     const std::string p =
         (fs::path(out_dir_) / "checkpoints" / fmt::format("ckpt_{:06}.h5", step_)).string();
