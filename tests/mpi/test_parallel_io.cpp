@@ -360,6 +360,15 @@ TEST(ParallelIo, FailureOnOneRankIsAnExceptionOnEveryRank) {
       "bad row slab");
   EXPECT_FALSE(fs::exists(p));
 
+  // Checkpoint state with a key only the last rank has (its attributes would differ).
+  if (world.size() > 1) {
+    CheckpointState st = make_state();
+    if (world.rank() == last) st.integers["only_here"] = 1;
+    expect_everywhere<RuntimeFailure>(
+        [&] { write_checkpoint(dir / "keys.h5", ps, make_meta(), st, world); }, "keys differ");
+    EXPECT_FALSE(fs::exists(dir / "keys.h5"));
+  }
+
   // Reading: a missing file, and a slab out of range on the last rank only.
   expect_everywhere<InputError>(
       [&] {

@@ -27,6 +27,14 @@ void File::sync(const std::string& mine) const {
   throw InputError(first);
 }
 
+RowSlab File::rows_in_rank_order(std::uint64_t local) const {
+  if (!comm_.is_mpi()) return RowSlab::serial(local);
+  return op([&] {
+    const auto n = static_cast<std::int64_t>(local);
+    return RowSlab{std::uint64_t(comm_.exclusive_scan(n)), local, std::uint64_t(comm_.sum(n))};
+  });
+}
+
 void File::guard(const std::function<void()>& body) const {
   if (!comm_.is_mpi()) {
     body();

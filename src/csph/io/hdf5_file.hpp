@@ -90,6 +90,9 @@ class File {
   hid_t root() const { return file_.get(); }
   const par::Comm& comm() const { return comm_; }
   bool parallel() const { return comm_.is_mpi(); }
+  // This rank's `local` rows in rank order: offset = their sum over the ranks below, global = the
+  // sum over all (a step of the collective sequence). Serial: RowSlab::serial(local).
+  RowSlab rows_in_rank_order(std::uint64_t local) const;
   // Runs `body` (the caller's sequence of calls on this file) so that an exception on any rank
   // becomes one on every rank, at the latest when `body` returns: RuntimeFailure for a file
   // opened to write, InputError for one opened to read, with the lowest failing rank's message.

@@ -46,13 +46,9 @@ bool writes_field(int k, FileKind kind) {
 void write_particle_file(h5::File& f, const ParticleStore& ps, const SnapshotMeta& meta,
                          FileKind kind) {
   const std::uint64_t n = ps.n_owned();
-  // Serial: this process owns all rows. Under MPI: offset = exclusive scan of n_owned, global =
-  // its sum, and the same calls made collectively.
-  const par::Comm& comm = f.comm();
-  const auto local = static_cast<std::int64_t>(n);
-  const h5::RowSlab slab = comm.is_mpi() ? h5::RowSlab{std::uint64_t(comm.exclusive_scan(local)), n,
-                                                       std::uint64_t(comm.sum(local))}
-                                         : h5::RowSlab::serial(n);
+  // Serial: this process owns all rows. Under MPI: offset = exclusive scan of n_owned (E130),
+  // global = its sum, and the same calls made collectively.
+  const h5::RowSlab slab = f.rows_in_rank_order(n);
 
   f.write_attr(f.root(), "csph_file", std::string(kind_name(kind)));
   f.write_attr(f.root(), "csph_format", kFormatVersion);
