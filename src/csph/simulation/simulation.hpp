@@ -13,6 +13,7 @@
 #include "csph/io/config.hpp"
 #include "csph/io/xdmf.hpp"
 #include "csph/neighbors/neighbor_list.hpp"
+#include "csph/parallel/comm.hpp"
 #include "csph/particles/halo.hpp"
 #include "csph/physics/pair_loop.hpp"
 #include "csph/setup/packing.hpp"
@@ -143,7 +144,9 @@ class Simulation {
   std::vector<double> min_energy_;  // per material id, MJ/kg
 
   // run.cpp
-  void open_run_dir(const std::string& dir, bool restarting);
+  void open_run_dir(const std::string& dir, bool restarting);  // every rank; the root's files
+  void open_run_dir_files(const std::string& dir, bool restarting,
+                          const std::vector<std::int64_t>& rank_particles);
   void write_snapshot_now();
   void write_summary(RunStatus st, const std::string& message) const;
   void log(const std::string& line);
@@ -151,7 +154,8 @@ class Simulation {
   std::ofstream log_, probes_csv_;
   bool log_failed_ = false;             // a write to log.txt failed: the run ends "failed"
   std::int64_t probes_csv_bytes_ = -1;  // probes.csv length at the restart's checkpoint
-  std::int64_t sync_probes_csv();       // flush + fsync; the file's length (-1: no file)
+  std::int64_t probes_csv_bytes_now(const par::Comm& comm);  // sync_probes_csv, agreed
+  std::int64_t sync_probes_csv();  // flush + fsync; the file's length (-1: no file)
   std::unique_ptr<XdmfSeries> xdmf_;
   double wall_start_ = 0, wall_run_ = 0;
   std::int64_t particle_steps_ = 0;
