@@ -77,7 +77,7 @@ TEST(Summation, HalfListEqualsBruteForceCubic) {
   check_against_brute_force(kernels::KernelKind::cubic_spline);
 }
 
-// The lattice bias quoted in docs/verification.md (Sod) and decks/sod.toml: on a cubic lattice and
+// The lattice bias quoted in docs/verification.md (Sod, sod_summation): on a cubic lattice and
 // on one stretched 2.35 : 1 in x (the Sod left plateau), the cubic spline at h_factor 1.5 is within
 // 0.6 %; Wendland C2 at the default 1.2 is 1.7 % high on the cubic lattice and 13 % when stretched.
 TEST(Summation, LatticeBiasOfKernelChoices) {

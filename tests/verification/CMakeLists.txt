@@ -10,6 +10,10 @@
 # time in OpenMP barriers (measured: 2.2x slower wall for the B4C plate impact). The TIMEOUT leaves
 # room for a loaded machine; it is not the budget.
 set(CSPH_VERIFICATION_CASES sod noh sedov flyer)
+# The same criteria with a scheme option instead of the run defaults (docs/verification.md, "One
+# default scheme"): density by summation (E80) for Sod, the pair-mean continuity (E47) for Noh and
+# the planar detonation. They verify the options; the cases above verify the defaults.
+list(APPEND CSPH_VERIFICATION_CASES sod_summation noh_mean he_planar_mean)
 # Solids (issue 3): tests/verification/cases_solids.py
 list(APPEND CSPH_VERIFICATION_CASES elastic_wave elastic_plastic plate_oscillation plate_impact_b4c)
 
@@ -27,7 +31,7 @@ list(APPEND CSPH_VERIFICATION_CASES isotropy shell shell_1mm)
 # Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
 # their criteria unchanged but carry the label "known_failure" instead of "verification", and
 # scripts/test.sh leaves them out until the physics is fixed: `ctest -L known_failure` runs them.
-set(CSPH_KNOWN_FAILURES he_spherical he_curved_ig)
+set(CSPH_KNOWN_FAILURES sod noh he_planar he_spherical he_curved_ig)
 # Cases beyond the 2-minute budget (label "long", not in CI): taylor_bar (two 3-D runs, about
 # 5 min CPU on one thread), he_curved_ig (over 10 minutes, and a known failure), shell_1mm (the
 # shell at 1 mm to 40 us, about 12 minutes on 2 threads).

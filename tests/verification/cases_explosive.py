@@ -129,6 +129,12 @@ def case_he_planar(rep, csph, out, threads):
     return planar(rep, csph, out, threads, "he_planar", ())
 
 
+def case_he_planar_mean(rep, csph, out, threads):
+    """he_planar with the pair-mean continuity (E47) and h_factor 1.0: the case with the run defaults
+    is a known failure (docs/verification.md, "One default scheme"); this keeps the option verified."""
+    return planar(rep, csph, out, threads, "he_planar_mean", ("run.continuity=mean", "run.h_factor=1.0"))
+
+
 def case_he_planar_programmed(rep, csph, out, threads):
     """The he_planar deck with burn = "programmed" at spacing 0.5 mm (one particle per layer)."""
     return planar(rep, csph, out, threads, "he_planar_programmed",
@@ -348,5 +354,6 @@ def case_he_shock_initiation(rep, csph, out, threads):
     return save_fig(fig, out, "he_shock_initiation")
 
 
-CASES = {"he_planar": case_he_planar, "he_planar_programmed": case_he_planar_programmed, "he_spherical": case_he_spherical,
+CASES = {"he_planar": case_he_planar, "he_planar_mean": case_he_planar_mean,
+         "he_planar_programmed": case_he_planar_programmed, "he_spherical": case_he_spherical,
          "he_shock_initiation": case_he_shock_initiation}

@@ -3,7 +3,8 @@
 
     /usr/bin/python3 tests/verification/verify.py --csph build/csph --case sod --out build/verification/sod
 
-Cases (physics-notes.md section 12, docs/verification.md): sod, noh, sedov, flyer.
+Cases (physics-notes.md section 12, docs/verification.md): sod, noh, sedov, flyer; sod_summation and
+noh_mean run the same criteria with a scheme option (E80, E47) instead of the run defaults.
 Prints a table (criterion, measured, reference, tolerance, PASS/FAIL), writes result.json and
 NAME.png into --out, and exits 1 if any criterion fails (2 on a usage error).
 
@@ -123,6 +124,10 @@ def run_csph(rep, csph, deck, out, name, sets=(), threads=2):
            "--set", "output.progress_every_seconds=1000", "--set", "output.checkpoint_every_minutes=0"]
     for s in sets:
         cmd += ["--set", s]
+    # Scheme settings for a study of candidate defaults (tools/scheme_table.py): applied after the
+    # case's own overrides, to every run of the case. Unset in ctest.
+    for s in filter(None, os.environ.get("CSPH_VERIFY_SETS", "").split(";")):
+        cmd += ["--set", s.strip()]
     t0 = time.monotonic()
     c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -194,7 +199,17 @@ def sod_waves(left, right, gamma, pstar, ustar):
     return tail, ustar, shock
 
 
-def case_sod(rep, csph, out, threads):
+# The density-by-summation option (E80) with the kernel and h it needs on the 2.35 : 1 stretched
+# lattice behind the rarefaction: the Sod case with the run defaults is a known failure
+# (docs/verification.md, "One default scheme"); this variant keeps the option verified.
+SOD_SUMMATION = ("run.continuity=summation", "run.kernel=cubic_spline", "run.h_factor=1.5")
+
+
+def case_sod_summation(rep, csph, out, threads):
+    return case_sod(rep, csph, out, threads, scheme=SOD_SUMMATION)
+
+
+def case_sod(rep, csph, out, threads, scheme=()):
     deck = os.path.join(DECKS, "sod.toml")
     d = read_deck("sod.toml")
     t = d["run"]["t_end"]
@@ -222,7 +237,7 @@ def case_sod(rep, csph, out, threads):
     }
     data = {}
     for name, (sets, w, states, dx) in runs.items():
-        rdir, summ = run_csph(rep, csph, deck, out, name, sets, threads)
+        rdir, summ = run_csph(rep, csph, deck, out, name, list(sets) + list(scheme), threads)
         s = snap.at_time(rdir, t)
         data[name] = dict(s=s, w=w, states=states, dx=dx, summary=summ)
 
@@ -303,7 +318,13 @@ def case_sod(rep, csph, out, threads):
 # Noh (planar)
 
 
-def case_noh(rep, csph, out, threads):
+def case_noh_mean(rep, csph, out, threads):
+    """Noh with the pair-mean continuity option (E47): the case with the run defaults is a known
+    failure (docs/verification.md, "One default scheme"); this variant keeps the option verified."""
+    return case_noh(rep, csph, out, threads, scheme=("run.continuity=mean",))
+
+
+def case_noh(rep, csph, out, threads, scheme=()):
     deck = os.path.join(DECKS, "noh_planar.toml")
     d = read_deck("noh_planar.toml")
     b = d["bodies"][0]
@@ -319,7 +340,7 @@ def case_noh(rep, csph, out, threads):
     xs_ex = us * t
     h2 = h_factor * (rho0 * dx ** 3 / rho2) ** (1 / 3)  # post-shock smoothing length
 
-    rdir, summ = run_csph(rep, csph, deck, out, "noh", (), threads)
+    rdir, summ = run_csph(rep, csph, deck, out, "noh", scheme, threads)
     s = snap.at_time(rdir, t)
     x, rho, u, p, e = (s["position"][:, 0], s["density"], s["velocity"][:, 0], s["pressure"],
                        s["specific_energy"])
@@ -530,7 +551,7 @@ def case_flyer(rep, csph, out, threads):
     return save_fig(fig, out, "flyer")
 
 
-CASES = {"sod": case_sod, "noh": case_noh, "sedov": case_sedov, "flyer": case_flyer}
+CASES = {"sod": case_sod, "sod_summation": case_sod_summation, "noh": case_noh, "noh_mean": case_noh_mean, "sedov": case_sedov, "flyer": case_flyer}
 # Cases of later capabilities live in their own modules beside this file (cases_*.py); each
 # module has a CASES dict of its own, with functions of the same signature, and may use the
 # helpers above through `import verify`.
