@@ -65,7 +65,7 @@ def run_cell(csph, out, cand, case):
 def rel(r):
     m, ref = r.get("measured"), r.get("reference")
     if not str(r.get("tolerance", "")).startswith("rel.") and isinstance(m, (int, float)):
-        return f"{m:.4g}"
+        return f"{m:.10g}" if abs(m - round(m)) < 1e-6 and m != round(m) else f"{m:.4g}"
     if isinstance(m, (int, float)) and isinstance(ref, (int, float)) and ref:
         return f"{100 * (m - ref) / abs(ref):+.1f} %"
     return f"{m:.4g}" if isinstance(m, (int, float)) else str(m)[:30]
@@ -97,6 +97,30 @@ def table(out, cands, cases):
     return "\n".join(lines)
 
 
+def moments():
+    """E107: M_xx of a cubic lattice stretched s : 1 along x (and M_yy of the Noh lattice, 4 : 1
+    compressed), for the kernels and h_factors of the candidates."""
+    import numpy as np
+    W = {"wendland_c2": lambda q: np.where(q < 2, -105 / (16 * np.pi) * q * (1 - q / 2) ** 3, 0.0),
+         "cubic_spline": lambda q: np.where(q < 1, -3 * q + 2.25 * q * q,
+                                            np.where(q < 2, -0.75 * (2 - q) ** 2, 0.0)) / np.pi}
+    n = np.arange(-12, 13)
+    ijk = np.array(np.meshgrid(n, n, n, indexing="ij")).reshape(3, -1).T
+    ijk = ijk[np.any(ijk != 0, axis=1)]
+    for kern, dw in W.items():
+        for eta in (1.0, 1.2, 1.35, 1.5):
+            out = []
+            for sp in ((2.35, 1, 1), (1, 1, 1), (0.25, 1, 1)):
+                r = ijk * np.array(sp)
+                d = np.linalg.norm(r, axis=1)
+                V = np.prod(sp)
+                h = eta * V ** (1 / 3)
+                w = V * d * (-dw(d / h) / h ** 4)
+                out.append((np.sum(w * (r[:, 0] / d) ** 2), np.sum(w * (r[:, 1] / d) ** 2)))
+            print(f"{kern:13s} h_factor {eta:4.2f}: stretched 2.35:1 M_xx {out[0][0]:.3f}, M_yy {out[0][1]:.3f}; "
+                  f"cubic M_xx {out[1][0]:.3f}; Noh 4:1 compressed M_xx {out[2][0]:.3f}, M_yy {out[2][1]:.3f}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--csph", default=os.path.join(ROOT, "build", "csph"))
@@ -104,7 +128,10 @@ def main():
     ap.add_argument("--candidates", default=",".join(CANDIDATES))
     ap.add_argument("--cases", default=",".join(CASES))
     ap.add_argument("--table", action="store_true", help="print the table of what is there; run nothing")
+    ap.add_argument("--moments", action="store_true", help="print the E107 lattice moments; run nothing")
     a = ap.parse_args()
+    if a.moments:
+        return moments()
     cands, cases = a.candidates.split(","), a.cases.split(",")
     if not a.table:
         for cand in cands:

@@ -31,7 +31,7 @@ list(APPEND CSPH_VERIFICATION_CASES isotropy shell shell_1mm)
 # Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
 # their criteria unchanged but carry the label "known_failure" instead of "verification", and
 # scripts/test.sh leaves them out until the physics is fixed: `ctest -L known_failure` runs them.
-set(CSPH_KNOWN_FAILURES sod noh he_planar he_spherical he_curved_ig)
+set(CSPH_KNOWN_FAILURES sod noh he_planar he_planar_programmed he_spherical he_curved_ig)
 # Cases beyond the 2-minute budget (label "long", not in CI): taylor_bar (two 3-D runs, about
 # 5 min CPU on one thread), he_curved_ig (over 10 minutes, and a known failure), shell_1mm (the
 # shell at 1 mm to 40 us, about 12 minutes on 2 threads).
