@@ -93,7 +93,8 @@ def table(out, cands, cases):
     for case in cases:
         lines.append(f"| {case} | " + " | ".join(cell(out, c, case) for c in cands) + " |")
     npass = [sum(cell(out, c, k).startswith("PASS") for k in cases) for c in cands]
-    lines.append("| **passing** | " + " | ".join(str(n) for n in npass) + " |")
+    nrun = [sum(cell(out, c, k) != "not run" for k in cases) for c in cands]
+    lines.append("| **passing / run** | " + " | ".join(f"{n} / {r}" for n, r in zip(npass, nrun)) + " |")
     return "\n".join(lines)
 
 
