@@ -1,7 +1,6 @@
 // The process group's collectives at any rank count (tests/mpi: 1, 2, 4 ranks).
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "csph/parallel/comm.hpp"
 
@@ -27,7 +26,8 @@ TEST(Comm, ReductionsAgreeWithTheSerialFormulas) {
 TEST(Comm, FailureOfOneRankReachesEveryRank) {
   const Comm& c = Comm::world();
   const int last = c.size() - 1;
-  const std::string msg = c.agree_failure(c.rank() == last ? fmt::format("rank {}", last) : std::string());
+  const std::string msg =
+      c.agree_failure(c.rank() == last ? fmt::format("rank {}", last) : std::string());
   EXPECT_EQ(msg, fmt::format("rank {}", last));
   EXPECT_EQ(c.agree_failure(""), "");
   // The lowest failing rank's message wins on every rank.

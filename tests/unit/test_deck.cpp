@@ -218,6 +218,32 @@ TEST(DeckErrors, OutOfRange) {
                {"test.toml:7:", "materials.lead.c0: must be > 0"});
 }
 
+TEST(DeckErrors, ParallelKeys) {
+  const std::string b = std::string(kBase) + "\n[parallel]\n";
+  expect_error(b + "decomposition = \"rcb\"\n",
+               {"parallel.decomposition", "\"vd3\"", "\"static\""});
+  expect_error(b + "load = \"seconds\"\n", {"parallel.load"});
+  expect_error(b + "prebalance_iterations = -1\n", {"parallel.prebalance_iterations"});
+  expect_error(b + "balance_iterations = 1.5\n", {"parallel.balance_iterations"});
+  expect_error(b + "xi = 2\n", {"parallel.xi: must be in [0, 1], got 2"});
+  expect_error(b + "i0 = 0\n", {"parallel.i0: must be in (0, 1]"});
+  expect_error(b + "sigma = -0.1\n", {"parallel.sigma"});
+  expect_error(b + "sgima = 0.2\n", {"parallel", "sgima"});
+  const SimulationConfig c = parse_deck(b + "decomposition = \"static\"\nload = \"count\"\n"
+                                            "prebalance_iterations = 5\nxi = 0.3\n",
+                                        "test.toml");
+  EXPECT_EQ(c.parallel.policy, "static");
+  EXPECT_EQ(c.parallel.load, "count");
+  EXPECT_EQ(c.parallel.prebalance_iterations, 5);
+  EXPECT_EQ(c.parallel.xi, 0.3);
+  const SimulationConfig d = parse_deck(c.resolved_toml, "used.toml");  // written back
+  EXPECT_EQ(
+      std::tie(d.parallel.policy, d.parallel.load, d.parallel.prebalance_iterations,
+               d.parallel.balance_iterations, d.parallel.xi, d.parallel.i0, d.parallel.sigma),
+      std::tie(c.parallel.policy, c.parallel.load, c.parallel.prebalance_iterations,
+               c.parallel.balance_iterations, c.parallel.xi, c.parallel.i0, c.parallel.sigma));
+}
+
 TEST(DeckErrors, MissingRequired) {
   expect_error(with(kBase, "t_end = 1.0\n", ""), {"test.toml:1:1: run.t_end: required"});
   expect_error(with(kBase, "spacing = 0.1\n", ""), {"test.toml:8:", "bodies.0.spacing: required"});

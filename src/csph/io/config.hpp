@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "csph/materials/material.hpp"
+#include "csph/parallel/decomposition.hpp"
 #include "csph/physics/boundary.hpp"
 #include "csph/setup/body.hpp"
 
@@ -97,6 +98,7 @@ struct SimulationConfig {
   ModelSpec model;
   RunSpec run;
   OutputSpec output;
+  par::DecompositionOptions parallel;   // [parallel] (docs/parallel.md)
   std::vector<MaterialSpec> materials;  // index = material id
   std::vector<BodySpec> bodies;
   std::vector<BoundarySpec> boundaries;

@@ -98,6 +98,23 @@ void read_output(const Table& root, SimulationConfig& c) {
   o.final_snapshot = t.boolean("final_snapshot", o.final_snapshot);
 }
 
+// [parallel]: the domain decomposition of a distributed run (docs/parallel.md, E120-E124).
+void read_parallel(const Table& root, SimulationConfig& c) {
+  if (!root.has("parallel")) return;
+  const Table t = root.table("parallel", {"decomposition", "load", "prebalance_iterations",
+                                          "balance_iterations", "xi", "i0", "sigma"});
+  par::DecompositionOptions& p = c.parallel;
+  p.policy = t.choice("decomposition", p.policy, {"vd3", "static"});
+  p.load = t.choice("load", p.load, {"time", "count"});
+  p.prebalance_iterations =
+      static_cast<int>(t.integer("prebalance_iterations", p.prebalance_iterations, 0, 100000));
+  p.balance_iterations =
+      static_cast<int>(t.integer("balance_iterations", p.balance_iterations, 0, 100));
+  p.xi = t.number("xi", p.xi, Range{0.0, 1.0});
+  p.i0 = t.number("i0", p.i0, Range{0.0, 1.0, true, false});
+  p.sigma = t.number("sigma", p.sigma, Range{0.0, 1.0});
+}
+
 // Limits checked before toml++ parses (its recursive descent overflows the stack on a few
 // thousand nested arrays or dotted-key segments): size, line length, bracket nesting and dotted
 // key depth, outside strings and comments.
@@ -170,11 +187,12 @@ SimulationConfig parse_deck(std::string_view text, const std::string& source_nam
   c.deck_path = source_name;
   const Table top(source_name, root, "",
                   {"meta", "model", "run", "output", "materials", "bodies", "boundaries",
-                   "energy_sources", "probes", "detonators", "packing"});
+                   "energy_sources", "probes", "detonators", "packing", "parallel"});
   read_meta(top, c);
   read_model(top, c);
   read_run(top, c);
   read_output(top, c);
+  read_parallel(top, c);
   deck::read_materials(top, c);
   // E80 sums m W over every neighbour whatever its material: a fluid scheme (docs/deck.md).
   if (c.run.continuity == "summation")

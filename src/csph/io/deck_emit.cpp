@@ -80,6 +80,16 @@ std::string emit_resolved(const SimulationConfig& c) {
   kv(o, "progress_every_seconds", num(out.progress_every_seconds));
   kv(o, "final_snapshot", out.final_snapshot ? "true" : "false");
 
+  const par::DecompositionOptions& par = c.parallel;
+  o += "\n[parallel]\n";
+  kv(o, "decomposition", toml_quote(par.policy), "vd3: dynamic Voronoi (E120-E122); static: RCB");
+  kv(o, "load", toml_quote(par.load), "time: measured compute seconds; count: particles");
+  kv(o, "prebalance_iterations", fmt::format("{}", par.prebalance_iterations), "vd3, at start");
+  kv(o, "balance_iterations", fmt::format("{}", par.balance_iterations), "vd3, per rebuild");
+  kv(o, "xi", num(par.xi), "E121");
+  kv(o, "i0", num(par.i0), "E121");
+  kv(o, "sigma", num(par.sigma), "E122");
+
   for (const auto& m : c.materials) {
     o += fmt::format("\n[materials.{}]\n", m.def.name);
     if (!m.def.library.empty()) kv(o, "library", toml_quote(m.def.library));

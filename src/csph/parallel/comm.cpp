@@ -51,7 +51,9 @@ void Comm::finalize() {
   g_world = Comm();
 }
 
-const Comm& Comm::world() { return g_world; }
+const Comm& Comm::world() {
+  return g_world;
+}
 
 void Comm::barrier() const {
   if (is_mpi()) check(MPI_Barrier(comm_), "MPI_Barrier");
@@ -73,18 +75,36 @@ void reduce_vec(const Comm& c, std::vector<T>& v, MPI_Datatype t, MPI_Op op) {
 }
 }  // namespace
 
-double Comm::sum(double v) const { return reduce(*this, v, MPI_DOUBLE, MPI_SUM); }
-double Comm::min(double v) const { return reduce(*this, v, MPI_DOUBLE, MPI_MIN); }
-double Comm::max(double v) const { return reduce(*this, v, MPI_DOUBLE, MPI_MAX); }
-std::int64_t Comm::sum(std::int64_t v) const { return reduce(*this, v, MPI_INT64_T, MPI_SUM); }
-std::int64_t Comm::max(std::int64_t v) const { return reduce(*this, v, MPI_INT64_T, MPI_MAX); }
-bool Comm::any(bool v) const { return reduce(*this, v ? 1 : 0, MPI_INT, MPI_MAX) != 0; }
-void Comm::sum_in_place(std::vector<double>& v) const { reduce_vec(*this, v, MPI_DOUBLE, MPI_SUM); }
+double Comm::sum(double v) const {
+  return reduce(*this, v, MPI_DOUBLE, MPI_SUM);
+}
+double Comm::min(double v) const {
+  return reduce(*this, v, MPI_DOUBLE, MPI_MIN);
+}
+double Comm::max(double v) const {
+  return reduce(*this, v, MPI_DOUBLE, MPI_MAX);
+}
+std::int64_t Comm::sum(std::int64_t v) const {
+  return reduce(*this, v, MPI_INT64_T, MPI_SUM);
+}
+std::int64_t Comm::max(std::int64_t v) const {
+  return reduce(*this, v, MPI_INT64_T, MPI_MAX);
+}
+bool Comm::any(bool v) const {
+  return reduce(*this, v ? 1 : 0, MPI_INT, MPI_MAX) != 0;
+}
+void Comm::sum_in_place(std::vector<double>& v) const {
+  reduce_vec(*this, v, MPI_DOUBLE, MPI_SUM);
+}
 void Comm::sum_in_place(std::vector<std::int64_t>& v) const {
   reduce_vec(*this, v, MPI_INT64_T, MPI_SUM);
 }
-void Comm::min_in_place(std::vector<double>& v) const { reduce_vec(*this, v, MPI_DOUBLE, MPI_MIN); }
-void Comm::max_in_place(std::vector<double>& v) const { reduce_vec(*this, v, MPI_DOUBLE, MPI_MAX); }
+void Comm::min_in_place(std::vector<double>& v) const {
+  reduce_vec(*this, v, MPI_DOUBLE, MPI_MIN);
+}
+void Comm::max_in_place(std::vector<double>& v) const {
+  reduce_vec(*this, v, MPI_DOUBLE, MPI_MAX);
+}
 
 std::int64_t Comm::exclusive_scan(std::int64_t v) const {
   if (!is_mpi()) return 0;
@@ -95,7 +115,8 @@ std::int64_t Comm::exclusive_scan(std::int64_t v) const {
 
 std::vector<double> Comm::allgather(double v) const {
   std::vector<double> out(static_cast<std::size_t>(size_), v);
-  if (is_mpi()) check(MPI_Allgather(&v, 1, MPI_DOUBLE, out.data(), 1, MPI_DOUBLE, comm_), "MPI_Allgather");
+  if (is_mpi())
+    check(MPI_Allgather(&v, 1, MPI_DOUBLE, out.data(), 1, MPI_DOUBLE, comm_), "MPI_Allgather");
   return out;
 }
 

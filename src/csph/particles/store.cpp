@@ -23,6 +23,19 @@ ParticleStore::Column make_column(FieldType t) {
   }
   return std::vector<double>{};
 }
+// The ghost copy of one element under its transform (fill_ghosts, pack_rows).
+template <class T>
+T map_element(const T& s, const GhostTransform& tr, Mapping map) {
+  if constexpr (std::is_same_v<T, Vec3>) {
+    return map == Mapping::point   ? tr.apply_point(s)
+           : map == Mapping::axial ? tr.apply_axial(s)
+                                   : tr.apply_vector(s);
+  } else if constexpr (std::is_same_v<T, SymTensor3>) {
+    return tr.apply_tensor(s);
+  } else {
+    return s;
+  }
+}
 }  // namespace
 
 Vec3 GhostTransform::apply_axial(const Vec3& w) const {
@@ -184,7 +197,8 @@ void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
                                 std::span<const std::int32_t> transform_index,
                                 std::span<const int> fields) {
   const std::size_t ng = source.size();
-  CSPH_REQUIRE(n_total_ == n_owned_ + ng, "ghost section does not match the halo plan");
+  // The plan's ghosts come first in the ghost section; MPI ghosts may follow them.
+  CSPH_REQUIRE(n_total_ >= n_owned_ + ng, "ghost section shorter than the halo plan");
   // One parallel region for all fields; the columns are independent, so a thread goes on to the
   // next field without waiting (nowait) and there is one barrier in all. A halo copy is cheap per
   // element, and with few ghosts a region per field cost more than the copy.
@@ -195,24 +209,72 @@ void ParticleStore::fill_ghosts(std::span<const std::int32_t> source,
     const Mapping map = kFieldTable[k].map;
     std::visit(
         [&](auto& v) {
-          using T = typename std::remove_reference_t<decltype(v)>::value_type;
 #pragma omp for schedule(static) nowait
           for (std::size_t g = 0; g < ng; ++g) {
-            const T& s = v[source[g]];
-            const GhostTransform& tr = transform[transform_index[g]];
-            if constexpr (std::is_same_v<T, Vec3>) {
-              v[n_owned_ + g] = map == Mapping::point   ? tr.apply_point(s)
-                                : map == Mapping::axial ? tr.apply_axial(s)
-                                                        : tr.apply_vector(s);
-            } else if constexpr (std::is_same_v<T, SymTensor3>) {
-              v[n_owned_ + g] = tr.apply_tensor(s);
-            } else {
-              v[n_owned_ + g] = s;
-            }
+            v[n_owned_ + g] = map_element(v[source[g]], transform[transform_index[g]], map);
           }
         },
         cols_[k]);
   }
+}
+
+void ParticleStore::pack_rows(std::span<const int> fields, std::span<const std::int32_t> rows,
+                              std::vector<std::byte>& out) const {
+  pack_rows(fields, rows, {}, {}, out);
+}
+
+void ParticleStore::pack_rows(std::span<const int> fields, std::span<const std::int32_t> rows,
+                              std::span<const GhostTransform> transform,
+                              std::span<const std::int32_t> tindex,
+                              std::vector<std::byte>& out) const {
+  for (const int k : fields) {
+    if (!enabled_[k]) continue;
+    const Mapping map = kFieldTable[k].map;
+    std::visit(
+        [&](const auto& v) {
+          using T = typename std::remove_reference_t<decltype(v)>::value_type;
+          const std::size_t at = out.size();
+          out.resize(at + rows.size() * sizeof(T));
+          std::byte* w = out.data() + at;
+          for (std::size_t r = 0; r < rows.size(); ++r) {
+            const T& s = v[static_cast<std::size_t>(rows[r])];
+            const T m = transform.empty() ? s : map_element(s, transform[tindex[r]], map);
+            std::memcpy(w + r * sizeof(T), &m, sizeof(T));
+          }
+        },
+        cols_[k]);
+  }
+}
+
+std::size_t ParticleStore::unpack_rows(std::span<const int> fields, std::size_t first,
+                                       std::size_t count, const std::byte* in) {
+  std::size_t off = 0;
+  for (const int k : fields) {
+    if (!enabled_[k]) continue;
+    std::visit(
+        [&](auto& v) {
+          using T = typename std::remove_reference_t<decltype(v)>::value_type;
+          CSPH_REQUIRE(first + count <= v.size(), "unpack past the rows of a column");
+          if (count > 0) std::memcpy(v.data() + first, in + off, count * sizeof(T));
+          off += count * sizeof(T);
+        },
+        cols_[k]);
+  }
+  return off;
+}
+
+std::vector<int> ParticleStore::enabled_fields() const {
+  std::vector<int> f;
+  for (int k = 0; k < kFieldCount; ++k)
+    if (enabled_[k]) f.push_back(k);
+  return f;
+}
+
+std::vector<int> ParticleStore::halo_fields() const {
+  std::vector<int> f;
+  for (int k = 0; k < kFieldCount; ++k)
+    if (enabled_[k] && kFieldTable[k].halo) f.push_back(k);
+  return f;
 }
 
 std::size_t ParticleStore::bytes_per_particle() const {

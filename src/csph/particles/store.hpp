@@ -7,6 +7,7 @@
 // needs no code here.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <variant>
 #include <vector>
@@ -87,6 +88,21 @@ class ParticleStore {
                    std::span<const std::int32_t> transform_index);
   void fill_ghosts(std::span<const std::int32_t> source, std::span<const GhostTransform> transform,
                    std::span<const std::int32_t> transform_index, std::span<const int> fields);
+
+  // Byte packing for MPI (migration, halo exchange), field-major over `fields` (table indices;
+  // disabled ones are skipped): appends row rows[k] of each field to `out`, mapped by
+  // transform[tindex[k]] when a transform is given (as fill_ghosts maps a ghost).
+  void pack_rows(std::span<const int> fields, std::span<const std::int32_t> rows,
+                 std::vector<std::byte>& out) const;
+  void pack_rows(std::span<const int> fields, std::span<const std::int32_t> rows,
+                 std::span<const GhostTransform> transform, std::span<const std::int32_t> tindex,
+                 std::vector<std::byte>& out) const;
+  // Reads `count` rows in the pack layout into rows [first, first + count) of each field (which
+  // must exist); returns the bytes read.
+  std::size_t unpack_rows(std::span<const int> fields, std::size_t first, std::size_t count,
+                          const std::byte* in);
+  std::vector<int> enabled_fields() const;  // every enabled column (migration)
+  std::vector<int> halo_fields() const;     // every enabled halo column (halo exchange)
 
   // Bytes per particle slot over all enabled fields (memory report; a ghost slot holds only the
   // halo ones).

@@ -10,11 +10,13 @@
 namespace csph {
 
 void Simulation::advance_reactions(double t_old, double dt) {
-  for (std::size_t m = 0; m < materials_.size(); ++m) {
-    const auto [b, e] = ranges_[m];
-    if (e > b && materials_[m]->reactive()) materials_[m]->eos().advance_reaction(ps_, b, e, dt);
-  }
-  apply_programmed_burn(t_old + dt);  // E97: lambda = max(programmed, Eq. 5)
+  agreed([&] {
+    for (std::size_t m = 0; m < materials_.size(); ++m) {
+      const auto [b, e] = ranges_[m];
+      if (e > b && materials_[m]->reactive()) materials_[m]->eos().advance_reaction(ps_, b, e, dt);
+    }
+    apply_programmed_burn(t_old + dt);  // E97: lambda = max(programmed, Eq. 5)
+  });
   fire_detonators(t_old, t_old + dt);
   record_reaction_times(t_old + dt);
 }
@@ -40,7 +42,19 @@ void Simulation::fire_detonators(double t_lo, double t_hi) {
   for (std::size_t k = 0; k < cfg_.detonators.size(); ++k) {
     const DetonatorSpec& d = cfg_.detonators[k];
     if (!(d.time > t_lo && d.time <= t_hi)) continue;
-    const auto [radius, nearest] = detonator_radius(d);
+    auto [radius, nearest] = detonator_radius(d);
+    // Distributed (after start-up): the nearest explosive particle over all ranks decides the
+    // lit radius, and the point detonator lights it on its rank only.
+    int near_rank = comm_.rank();
+    double dx_near = nearest < ps_.n_owned() ? local_spacing(nearest) : 0.0;
+    if (comm_.is_mpi() && decomp_) {
+      const double mine = nearest < ps_.n_owned() ? norm(x[nearest] - d.position) : 1e300;
+      near_rank = comm_.argmin(mine).second;
+      dx_near = comm_.sum(comm_.rank() == near_rank ? dx_near : 0.0);
+      const bool any = comm_.any(nearest < ps_.n_owned());
+      radius = any ? std::max(d.radius, d.min_radius_spacings * dx_near) : d.radius;
+      if (comm_.rank() != near_rank) nearest = ps_.n_owned();
+    }
     auto lam = ps_[F::reaction_progress];
     std::int64_t n = 0;
     for (std::size_t i = 0; i < ps_.n_owned(); ++i) {
@@ -50,11 +64,13 @@ void Simulation::fire_detonators(double t_lo, double t_hi) {
         ++n;
       }
     }
+    if (comm_.is_mpi() && decomp_) n = comm_.sum(n);
     if (n == 0 && nearest < ps_.n_owned()) {  // point detonator: the nearest explosive particle
       lam[nearest] = 1.0;
       n = 1;
     }
-    const double dx = nearest < ps_.n_owned() ? local_spacing(nearest) : 0.0;
+    if (comm_.is_mpi() && decomp_) n = std::max<std::int64_t>(n, comm_.any(n > 0) ? 1 : 0);
+    const double dx = dx_near;
     DetonatorRecord& rec = det_records_[k];
     rec.radius_used = radius, rec.spacing = dx, rec.particles = n, rec.fired = true;
     log(fmt::format(

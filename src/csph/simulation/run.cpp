@@ -42,6 +42,7 @@ int checkpoint_threads(const std::string& path) {
 }  // namespace
 
 void Simulation::log(const std::string& line) {
+  if (!comm_.root()) return;  // the log is the root's
   if (log_.is_open())
     log_ << line << '\n' << std::flush;
   else
@@ -50,6 +51,8 @@ void Simulation::log(const std::string& line) {
 
 void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   out_dir_ = dir;
+  if (!comm_.root())
+    return;  // files of a distributed run: the root's (parallel I/O: docs/parallel.md)
   std::error_code ec;
   for (const char* sub : {"snapshots", "checkpoints"})
     if (!ec) fs::create_directories(fs::path(dir) / sub, ec);
@@ -87,8 +90,9 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
   }
   log(fmt::format("csph {} (git {}), build: {}", build::version, build::git, build::flags));
   log(fmt::format("deck: {}  title: {}", cfg_.deck_path, cfg_.meta.title));
-  log(fmt::format("threads: {}  ranks: 1  particles: {}  bytes/particle (fields): {}",
-                  omp_get_max_threads(), ps_.n_owned(), ps_.bytes_per_particle()));
+  log(fmt::format("threads: {}  ranks: {}  particles: {}  bytes/particle (fields): {}",
+                  omp_get_max_threads(), comm_.size(), particles_global(),
+                  ps_.bytes_per_particle()));
   for (std::size_t m = 0; m < cfg_.materials.size(); ++m)
     log(fmt::format("material {} '{}': eos {} ({})", m, cfg_.materials[m].def.name,
                     cfg_.materials[m].def.eos, cfg_.materials[m].def.source));
@@ -113,7 +117,11 @@ void Simulation::open_run_dir(const std::string& dir, bool restarting) {
 void Simulation::write_snapshot_now() {
   static const int ph = timer_.phase("output");
   PhaseTimer::Scope s(timer_, ph);
-  update_materials();  // p, c, T consistent with the corrected state
+  update_materials();   // p, c, T consistent with the corrected state
+  if (!comm_.root()) {  // until parallel HDF5 output: the root's particles only
+    ++snapshot_index_;
+    return;
+  }
   const std::string rel = fmt::format("snapshots/snap_{:06}.h5", snapshot_index_);
   write_snapshot((fs::path(out_dir_) / rel).string(), ps_, make_meta(*this));
   xdmf_->add(rel, t_, ps_.n_owned(), ps_);
@@ -160,7 +168,7 @@ void Simulation::write_checkpoint_file(const std::string& path) {
                 {"detonators", detonator_state()}};
   // The checkpoint holds the list's build state (position_build, smoothing_length_build), from
   // which the restarted run rebuilds the same list (restore_list): no forced rebuild here.
-  write_checkpoint(path, ps_, make_meta(*this), st);
+  if (comm_.root()) write_checkpoint(path, ps_, make_meta(*this), st);  // until parallel HDF5
   last_checkpoint_ = path;
 }
 

@@ -160,7 +160,12 @@ RunStatus Simulation::run(const std::string& out_dir) {
       if (o.checkpoint_every_minutes > 0 &&
           now - last_ckpt_wall > 60.0 * o.checkpoint_every_minutes)
         ckpt = true;
-      const bool interrupted = g_signal.load() != 0 && !done;
+      bool interrupted = g_signal.load() != 0 && !done;
+      if (comm_.is_mpi()) {  // the same decision on every rank, at the same step
+        std::vector<double> f{ckpt ? 1.0 : 0.0, interrupted ? 1.0 : 0.0};
+        comm_.max_in_place(f);
+        ckpt = f[0] > 0, interrupted = f[1] > 0;
+      }
       if (ckpt && !done && !interrupted) checkpoint();
       if (now - last_progress >= o.progress_every_seconds || done || interrupted) {
         last_progress = now;
@@ -169,8 +174,9 @@ RunStatus Simulation::run(const std::string& out_dir) {
         const double eta = t_ > t_start ? el * (t_end - t_) / (t_ - t_start) : -1.0;
         const std::string line = fmt::format(
             "step {:>8}  t {:.4g}/{:.4g} us  dt {:.3e} ({})  N {}  ETA {}  {:.3g} particle-steps/s",
-            step_, t_, t_end, dt_, vote_.limiter, ps_.n_owned(), hms(eta), rate);
-        if (tty)
+            step_, t_, t_end, dt_, vote_.limiter, particles_global(), hms(eta), rate);
+        if (!comm_.root()) {
+        } else if (tty)
           fmt::print(stderr, "\r{}   ", line);
         else
           fmt::print(stderr, "{}\n", line);
@@ -185,6 +191,12 @@ RunStatus Simulation::run(const std::string& out_dir) {
       }
     }
   } catch (const std::exception& e) {
+    // A failure not agreed by all ranks (outside the agreed phases) leaves the others waiting
+    // in a collective: end them all now, with this rank's message.
+    if (comm_.is_mpi() && !failure_agreed_) {
+      fmt::print(stderr, "runtime failure on rank {}: {}\n", comm_.rank(), e.what());
+      comm_.abort(2);
+    }
     status = RunStatus::failed;
     message = dynamic_cast<const RuntimeFailure*>(&e) != nullptr
                   ? std::string(e.what())
@@ -196,16 +208,19 @@ RunStatus Simulation::run(const std::string& out_dir) {
   wall_run_ = wall_seconds() - wall_start_;
   if (!message.empty()) {
     log(message);
-    fmt::print(stderr, "{}{}\n", status == RunStatus::failed ? "runtime failure: " : "", message);
+    if (comm_.root())
+      fmt::print(stderr, "{}{}\n", status == RunStatus::failed ? "runtime failure: " : "", message);
   }
   log(fmt::format("finished: status {}, t = {:.6g} us, {} steps, {:.3g} s wall",
                   status_name(status), t_, step_, wall_run_));
+  report_ = report();  // collective
   write_summary(status, message);
   return status;
 }
 
 void Simulation::record_failure_at_start(const std::string& out_dir, const std::string& message) {
-  if (initial_.mass == 0) initial_ = compute_totals(ps_);
+  if (initial_.mass == 0) initial_ = totals();
+  report_ = report();
   open_run_dir(out_dir, false);
   try {
     write_snapshot_now();
@@ -218,8 +233,10 @@ void Simulation::record_failure_at_start(const std::string& out_dir, const std::
 
 void Simulation::write_summary(RunStatus st, const std::string& message) const {
   using nlohmann::json;
-  const Totals now = compute_totals(ps_);
-  const Totals& r = removed_.removed;
+  if (!comm_.root()) return;
+  const Report& rp = report_;  // sums and minima over the ranks
+  const Totals now = rp.now;
+  const Totals& r = rp.removed.removed;
   const double m0 = initial_.mass;
   const double e0 = initial_.energy();
   // A run that starts with E0 = 0 (an explosive at rest, e = 0) is measured against the kinetic
@@ -236,16 +253,25 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   j["t_end"] = cfg_.run.t_end;
   j["steps"] = step_;
   j["particles_initial"] = particles_initial_;
-  j["particles_final"] = ps_.n_owned();
-  j["particles_removed"] = removed_.count;  // expanded (E75, E91) and escaped (E92)
-  j["particles_removed_escaped"] = removed_.escaped;
+  j["particles_final"] = rp.particles;
+  j["particles_removed"] = rp.removed.count;  // expanded (E75, E91) and escaped (E92)
+  j["particles_removed_escaped"] = rp.removed.escaped;
   j["threads"] = omp_get_max_threads();
-  j["ranks"] = 1;
+  j["ranks"] = comm_.size();
+  if (comm_.is_mpi()) {  // docs/parallel.md
+    j["parallel"] = {{"decomposition", cfg_.parallel.policy},
+                     {"load", cfg_.parallel.load},
+                     {"rank_particles", rank_particles_},
+                     {"rank_halo", rank_halo_},
+                     {"imbalance", imbalance()},
+                     {"imbalance_history", imbalance_},
+                     {"count_imbalance_history", count_imbalance_}};
+  }
   j["wall_seconds"] = wall_run_;
   j["particle_steps_per_second"] =
-      wall_run_ > 0 ? static_cast<double>(particle_steps_) / wall_run_ : 0.0;
+      wall_run_ > 0 ? static_cast<double>(rp.particle_steps) / wall_run_ : 0.0;
   j["neighbour_rebuilds"] = rebuilds_;
-  j["interacting_pairs_total"] = pairs_total_;
+  j["interacting_pairs_total"] = rp.pairs_total;
   json ph = json::object();
   for (std::size_t k = 0; k < timer_.names().size(); ++k)
     ph[timer_.names()[k]] = timer_.seconds()[k];
@@ -264,9 +290,9 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
     if (norm(u) > 1e-9) basis.push_back((1.0 / norm(u)) * u);
   }
   Vec3 j_wall{};
-  for (const Vec3& e : basis) j_wall += dot(wall_impulse_, e) * e;
+  for (const Vec3& e : basis) j_wall += dot(rp.wall_impulse, e) * e;
   c["momentum_abs_change"] = norm(now.momentum + r.momentum - initial_.momentum - j_wall);
-  c["boundary_impulse"] = {wall_impulse_.x, wall_impulse_.y, wall_impulse_.z};
+  c["boundary_impulse"] = {rp.wall_impulse.x, rp.wall_impulse.y, rp.wall_impulse.z};
   c["energy_relative_error"] = std::abs(now.energy() + r.energy() - e0) / escale;
   c["energy_initial"] = e0;
   c["energy_final"] = now.energy();
@@ -293,10 +319,10 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   }
   if (!model_.metrics.empty()) j["packing"] = packing_json(cfg_, model_);
   json hl;
-  hl["closest_pair_over_spacing"] = min_pair_ratio_ < 1e300 ? min_pair_ratio_ : 0.0;  // E105
+  hl["closest_pair_over_spacing"] = rp.min_pair_ratio < 1e300 ? rp.min_pair_ratio : 0.0;  // E105
   json me = json::object();
-  for (std::size_t k = 0; k < min_energy_.size() && k < cfg_.materials.size(); ++k)
-    me[cfg_.materials[k].def.name] = min_energy_[k];
+  for (std::size_t k = 0; k < rp.min_energy.size() && k < cfg_.materials.size(); ++k)
+    me[cfg_.materials[k].def.name] = rp.min_energy[k];
   hl["min_specific_energy"] = me;
   j["health"] = hl;
   j["memory_peak_bytes"] = peak_rss_bytes();

@@ -22,7 +22,7 @@ namespace csph {
 constexpr double kMaxSpeed2 = 1e12;   // (km/s)^2
 constexpr double kMaxRadius2 = 1e18;  // mm^2
 
-Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
+Simulation::Simulation(SimulationConfig cfg, par::Comm comm) : cfg_(std::move(cfg)), comm_(comm) {
   pair_opt_.kernel = kernels::kind_of(cfg_.run.kernel);
   pair_opt_.solver = cfg_.run.riemann == "acoustic" ? contact::SolverKind::acoustic
                                                     : contact::SolverKind::dukowicz;
@@ -38,6 +38,7 @@ Simulation::Simulation(SimulationConfig cfg) : cfg_(std::move(cfg)) {
   ph_halo_ = timer_.phase("halo");
   ph_grad_ = timer_.phase("gradients");
   ph_pair_ = timer_.phase("pair loop");
+  if (comm_.is_mpi()) ph_mpi_ = timer_.phase("communication");
   build_materials();
 }
 
@@ -84,18 +85,23 @@ void Simulation::initialize() {
   apply_programmed_burn(0.0);
   record_reaction_times(0.0);
   particles_initial_ = ps_.n_owned();
+  if (comm_.is_mpi()) {  // every rank built the full model; each keeps its part (parallel.md)
+    init_probes();
+    distribute();
+  }
   t_ = 0;
   step_ = 0;
   force_rebuild_ = true;
   rebuild();
   evaluate_rates();
-  check_state();
+  agreed([&] { check_state(); });
   sample_energy_health();
   vote_ = vote_time_step(ps_, int_opt_, -1);
+  global_vote();
   dt_ = cfg_.run.dt_initial > 0 ? std::min(cfg_.run.dt_initial, vote_.dt) : vote_.dt;
   dt_vote_prev_ = dt_;
-  initial_ = compute_totals(ps_);
-  init_probes();
+  initial_ = totals();
+  if (!comm_.is_mpi()) init_probes();
 }
 
 // Tracer probes from the deck: each follows the particle nearest its position now.
@@ -121,36 +127,44 @@ void Simulation::step() {
     kick_drift_predict(ps_, dt_, int_opt_);
   }
   // After the drift: the list must cover the positions the pair loop sees.
-  if (needs_rebuild()) {
+  bool rebuild_now = needs_rebuild();
+  if (comm_.is_mpi()) {
+    PhaseTimer::Scope s(timer_, ph_mpi_);
+    rebuild_now = comm_.any(rebuild_now);
+  }
+  if (rebuild_now) {
     PhaseTimer::Scope s(timer_, ph_nb_);
     if (has_removal_) remove_particles();  // expanded and escaped, booked at the half step
     rebuild(true);
   }
   evaluate_rates();  // phases: materials, (gradients), halo, pair loop
   wall_impulse_ += (0.5 * dt_) * (f_old + boundary_force());
-  {
-    PhaseTimer::Scope s(timer_, ph_int_);
-    // E80: rho^{n+1} is the kernel sum at x^{n+1}, from this step's evaluation.
-    correct(ps_, dt_, int_opt_,
-            summation_density_ ? std::span<const double>(rho_sum_) : std::span<const double>{});
-  }
-  if (has_strength_) {  // end-of-step yield return with history (E53)
-    PhaseTimer::Scope s(timer_, ph_mat_);
-    for (std::size_t m = 0; m < materials_.size(); ++m)
-      if (ranges_[m].second > ranges_[m].first)
-        materials_[m]->correct_state(ps_, ranges_[m].first, ranges_[m].second, dt_);
-  }
+  agreed([&] {
+    {
+      PhaseTimer::Scope s(timer_, ph_int_);
+      // E80: rho^{n+1} is the kernel sum at x^{n+1}, from this step's evaluation.
+      correct(ps_, dt_, int_opt_,
+              summation_density_ ? std::span<const double>(rho_sum_) : std::span<const double>{});
+    }
+    if (has_strength_) {  // end-of-step yield return with history (E53)
+      PhaseTimer::Scope s(timer_, ph_mat_);
+      for (std::size_t m = 0; m < materials_.size(); ++m)
+        if (ranges_[m].second > ranges_[m].first)
+          materials_[m]->correct_state(ps_, ranges_[m].first, ranges_[m].second, dt_);
+    }
+  });
   if (has_reactive_) {
     PhaseTimer::Scope s(timer_, ph_he_);
     advance_reactions(t_, dt_);  // Eq. 5 over the step, then detonators due in (t, t + dt]
   }
   t_ += dt_;
   ++step_;
-  check_state();
+  agreed([&] { check_state(); });
   sample_energy_health();
   // The growth limit compares with the previous vote, not with a step shortened to hit an
   // output time.
   vote_ = vote_time_step(ps_, int_opt_, dt_vote_prev_);
+  global_vote();
   dt_ = vote_.dt;
   dt_vote_prev_ = dt_;
 }
@@ -158,37 +172,37 @@ void Simulation::step() {
 void Simulation::evaluate_rates() {
   if (summation_density_) {  // E80: density by kernel summation at the current positions
     PhaseTimer::Scope s(timer_, ph_grad_);
-    halo_.apply(ps_, {F::position.index, F::smoothing_length.index});
+    apply_halo({F::position.index, F::smoothing_length.index});
     compute_summation_density(ps_, nl_, pair_opt_.kernel, rho_sum_);
     auto rho = ps_[F::density];
     for (std::size_t i = 0; i < ps_.n_owned(); ++i) rho[i] = rho_sum_[i];
   }
-  {
+  agreed([&] {
     PhaseTimer::Scope s(timer_, ph_mat_);
     update_materials();
-  }
-  {
-    PhaseTimer::Scope s(timer_, ph_halo_);
-    halo_.apply(ps_);
-  }
+  });
+  apply_halo();  // phases halo (and communication)
   if (pair_opt_.reconstruct || pair_opt_.correct || has_strength_) {
-    {
-      PhaseTimer::Scope s(timer_, ph_grad_);
-      compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_, {image_source_, image_band_});
-    }
-    if (has_strength_) {  // dS/dt at the predicted state (E50)
-      PhaseTimer::Scope s(timer_, ph_mat_);
-      for (std::size_t m = 0; m < materials_.size(); ++m)
-        if (ranges_[m].second > ranges_[m].first)
-          materials_[m]->update_rates(ps_, ranges_[m].first, ranges_[m].second);
-    }
-    PhaseTimer::Scope s(timer_, ph_halo_);
-    halo_.apply(ps_, {F::pressure_gradient.index, F::strain_rate.index, F::kernel_correction.index,
-                      F::spin.index});
+    agreed([&] {
+      {
+        PhaseTimer::Scope s(timer_, ph_grad_);
+        compute_gradients(ps_, nl_, pair_opt_.kernel, pair_ws_, {image_source_, image_band_});
+      }
+      if (has_strength_) {  // dS/dt at the predicted state (E50)
+        PhaseTimer::Scope s(timer_, ph_mat_);
+        for (std::size_t m = 0; m < materials_.size(); ++m)
+          if (ranges_[m].second > ranges_[m].first)
+            materials_[m]->update_rates(ps_, ranges_[m].first, ranges_[m].second);
+      }
+    });
+    apply_halo({F::pressure_gradient.index, F::strain_rate.index, F::kernel_correction.index,
+                F::spin.index});
   }
-  PhaseTimer::Scope s(timer_, ph_pair_);
-  pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_, {image_source_, image_band_})
-                      .interacting_pairs;
+  agreed([&] {
+    PhaseTimer::Scope s(timer_, ph_pair_);
+    pairs_total_ += compute_pair_rates(ps_, nl_, pair_opt_, pair_ws_, {image_source_, image_band_})
+                        .interacting_pairs;
+  });
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -232,9 +246,10 @@ void Simulation::rebuild(bool in_step) {
   const Vec3 p_before = momentum_of(vf);
   wrap_into_domain(cfg_.boundaries, ps_);
   wall_impulse_ += momentum_of(vf) - p_before;
+  balance_and_migrate();  // MPI only: rebalance, particles to their owners
   const std::size_t n = ps_.n_owned();
   // Sort owned particles by (material, cell): material ranges are contiguous, neighbours close.
-  {
+  agreed([&] {
     const auto x = ps_[F::position];
     const auto h = ps_[F::smoothing_length];
     const auto mat = ps_[F::material];
@@ -257,7 +272,7 @@ void Simulation::rebuild(bool in_step) {
       return mat[a] != mat[b] ? mat[a] < mat[b] : key[a] < key[b];
     });
     ps_.permute_owned(perm);
-  }
+  });
   build_list();
   sample_pair_health();  // E105
   auto xb = ps_[F::position_build];
@@ -287,11 +302,14 @@ void Simulation::build_list() {
   const auto h = ps_[F::smoothing_length];
   double hmax = 0;
   for (std::size_t i = 0; i < n; ++i) hmax = std::max(hmax, h[i]);
+  if (comm_.is_mpi()) hmax = comm_.max(hmax);  // the same margin as one rank would take
   const double margin = 2.0 * (1.0 + cfg_.run.neighbor_skin) * hmax;
   std::vector<Vec3> xo(ps_[F::position].begin(), ps_[F::position].begin() + static_cast<long>(n));
   build_boundary_ghosts(cfg_.boundaries, xo, margin, halo_);
   image_source_ = periodic_image_sources(halo_);  // periodic pairs once (performance.md 8)
-  halo_.apply(ps_);
+  build_remote_halo(margin);  // MPI ghosts after the boundary ghosts; never pairs-once (-1)
+  image_source_.resize(halo_.size() + remote_.size(), -1);
+  apply_halo();
   const auto hh = ps_[F::smoothing_length];
   std::vector<double> radius(ps_.size());
   for (std::size_t i = 0; i < ps_.size(); ++i) radius[i] = (1.0 + cfg_.run.neighbor_skin) * hh[i];

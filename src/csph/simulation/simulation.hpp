@@ -2,6 +2,7 @@
 // The simulation owns every part of a run. step() is the recipe of one time step, as named,
 // timed phases; run() drives steps, output, checkpoints, progress and signals.
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@
 #include "csph/io/config.hpp"
 #include "csph/io/xdmf.hpp"
 #include "csph/neighbors/neighbor_list.hpp"
+#include "csph/parallel/comm.hpp"
+#include "csph/parallel/decomposition.hpp"
+#include "csph/parallel/exchange.hpp"
 #include "csph/particles/halo.hpp"
 #include "csph/physics/pair_loop.hpp"
 #include "csph/setup/packing.hpp"
@@ -23,7 +27,9 @@ enum class RunStatus { completed, interrupted, failed };
 
 class Simulation {
  public:
-  explicit Simulation(SimulationConfig cfg);
+  // `comm`: the process group the run is distributed over (docs/parallel.md); a serial group
+  // runs as one process.
+  explicit Simulation(SimulationConfig cfg, par::Comm comm = par::Comm::world());
 
   // Fresh start from the deck (particles, energy sources, initial rates).
   void initialize();
@@ -48,7 +54,18 @@ class Simulation {
   const ParticleStore& particles() const { return ps_; }
   ParticleStore& particles() { return ps_; }
   const SimulationConfig& config() const { return cfg_; }
-  Totals totals() const { return compute_totals(ps_); }
+  Totals totals() const;  // over all ranks
+  // distributed.cpp: the decomposition's figures (log, summary.json; docs/parallel.md).
+  const par::Comm& comm() const { return comm_; }
+  int ranks() const { return comm_.size(); }
+  std::int64_t particles_global() const;  // owned particles over all ranks
+  const std::vector<std::int64_t>& rank_particles() const { return rank_particles_; }
+  const std::vector<std::int64_t>& rank_halo() const { return rank_halo_; }  // MPI ghosts per rank
+  // max/mean over the ranks of the measured load of the last balancing interval (1 if serial),
+  // and of the owned counts after it; one entry per rebuild.
+  double imbalance() const { return imbalance_.empty() ? 1.0 : imbalance_.back(); }
+  const std::vector<double>& imbalance_history() const { return imbalance_; }
+  const std::vector<double>& count_imbalance_history() const { return count_imbalance_; }
   const RemovedLedger& removed() const { return removed_; }
   const PhaseTimer& timer() const { return timer_; }
   // Writes a checkpoint now (used by run() and by tests).
@@ -70,6 +87,27 @@ class Simulation {
   void update_materials();  // EOS (and later strength) per material range
   void evaluate_rates();    // materials + halo + pair loop at the current state
   void check_state() const;
+  // distributed.cpp. Runs f; under MPI every rank then learns the first rank's RuntimeFailure (or
+  // other exception) and all throw it, so that no rank waits in a collective for a failed one.
+  void agreed(const std::function<void()>& f);
+  void distribute();           // start-up: partition the full model, keep the owned particles
+  void balance_and_migrate();  // at a rebuild: rebalance, send particles to their owners
+  void apply_halo();           // boundary ghosts, then MPI ghosts (every halo field)
+  void apply_halo(std::initializer_list<int> fields);
+  void build_remote_halo(double margin);  // MPI ghosts of the present owned set
+  void global_vote();      // dt: the minimum over ranks, limiter and particle of its rank
+  double measured_load();  // this rank's compute seconds since the last call (or count)
+  // Sums and minima over ranks of what summary.json reports (identity when serial).
+  struct Report {
+    Totals now;
+    RemovedLedger removed;
+    Vec3 wall_impulse{};
+    double min_pair_ratio = 1e300;
+    std::vector<double> min_energy;
+    std::int64_t particles = 0, pairs_total = 0, particle_steps = 0;
+  };
+  Report report() const;  // collective
+  Report report_;         // the last report(), read by write_summary
   // health.cpp: run-health figures of summary.json (docs/architecture.md, summary.json).
   void sample_pair_health();    // closest listed pair over the local spacing, at a rebuild
   void sample_energy_health();  // lowest specific energy per material, after a step
@@ -106,6 +144,14 @@ class Simulation {
   int ph_he_ = -1;
 
   SimulationConfig cfg_;
+  par::Comm comm_;
+  std::unique_ptr<par::Decomposition> decomp_;
+  par::RemoteHalo remote_;
+  int ph_mpi_ = -1;              // phase "communication" (MPI runs only)
+  double load_mark_ = 0;         // compute seconds at the last balance
+  bool failure_agreed_ = false;  // the failure in flight was agreed by all ranks
+  std::vector<std::int64_t> rank_particles_, rank_halo_;
+  std::vector<double> imbalance_, count_imbalance_;
   std::vector<std::unique_ptr<Material>> materials_;
   std::vector<std::pair<std::size_t, std::size_t>> ranges_;  // per material id, owned [b, e)
   ParticleStore ps_;
