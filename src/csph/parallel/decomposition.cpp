@@ -26,14 +26,15 @@ int RcbDecomposition::build(std::vector<Vec3>& pts, std::size_t b, std::size_t e
   }
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (std::size_t i = b; i < e; ++i)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], pts[i][a]), hi[a] = std::max(hi[a], pts[i][a]);
+    for (int a = 0; a < 3; ++a)
+      lo[a] = std::min(lo[a], pts[i][a]), hi[a] = std::max(hi[a], pts[i][a]);
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
   const int rm = r0 + (r1 - r0) / 2;
   // The count quantile that gives each side its share of the ranks.
-  const std::size_t k = b + (e - b) * static_cast<std::size_t>(rm - r0) /
-                                static_cast<std::size_t>(r1 - r0);
+  const std::size_t k =
+      b + (e - b) * static_cast<std::size_t>(rm - r0) / static_cast<std::size_t>(r1 - r0);
   double cut = e > b ? lo[axis] : 0.0;
   if (k < e && k > b) {
     const auto by = [axis](const Vec3& p, const Vec3& q) { return p[axis] < q[axis]; };
@@ -58,7 +59,7 @@ int RcbDecomposition::owner(const Vec3& x) const {
   std::size_t k = 0;
   while (nodes_[k].axis >= 0)
     k = static_cast<std::size_t>(x[nodes_[k].axis] < nodes_[k].cut ? nodes_[k].left
-                                                                    : nodes_[k].right);
+                                                                   : nodes_[k].right);
   return nodes_[k].rank;
 }
 
@@ -87,12 +88,11 @@ int Vd3Decomposition::owner(const Vec3& x) const {
 
 Vd3Decomposition::Sums Vd3Decomposition::make_sums() const {
   const auto p = static_cast<std::size_t>(ranks_);
-  return {std::vector<double>(p, 0.0), std::vector<double>(p, 0.0),
-          std::vector<double>(3 * p, 0.0), std::vector<double>(p * p, 0.0)};
+  return {std::vector<double>(p, 0.0), std::vector<double>(p, 0.0), std::vector<double>(3 * p, 0.0),
+          std::vector<double>(p * p, 0.0)};
 }
 
-void Vd3Decomposition::add_particles(Sums& s, int rank, std::span<const Vec3> x,
-                                     double rs) const {
+void Vd3Decomposition::add_particles(Sums& s, int rank, std::span<const Vec3> x, double rs) const {
   const auto p = static_cast<std::size_t>(ranks_);
   for (const Vec3& xi : x) {
     const auto i = static_cast<std::size_t>(rank >= 0 ? rank : owner(xi));
@@ -171,7 +171,8 @@ void Vd3Decomposition::rebalance(const Comm& c, std::span<const Vec3> owned_x, d
   s.load[static_cast<std::size_t>(c.rank())] = load;
   // One reduction for all four sums: every rank then takes the same step.
   std::vector<double> all;
-  for (const auto* v : {&s.load, &s.count, &s.sum_x, &s.near}) all.insert(all.end(), v->begin(), v->end());
+  for (const auto* v : {&s.load, &s.count, &s.sum_x, &s.near})
+    all.insert(all.end(), v->begin(), v->end());
   c.sum_in_place(all);
   std::size_t o = 0;
   for (auto* v : {&s.load, &s.count, &s.sum_x, &s.near})

@@ -38,8 +38,7 @@ void exchange_bytes(const Comm& c, const std::vector<std::vector<std::byte>>& se
                       static_cast<int>(r), tag, c.raw(), &req.back()),
             "MPI_Isend");
     }
-  check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE),
-        "MPI_Waitall");
+  check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
 }
 
 std::size_t row_bytes(const ParticleStore& ps, std::span<const int> fields) {
@@ -111,22 +110,23 @@ void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& l
     box[6 * me + static_cast<std::size_t>(a)] = lo[a],
                  box[6 * me + 3 + static_cast<std::size_t>(a)] = hi[a];
   c.sum_in_place(box);
-  transforms_ = local.transforms.empty() ? std::vector<GhostTransform>{GhostTransform{}}
-                                         : local.transforms;
+  transforms_ =
+      local.transforms.empty() ? std::vector<GhostTransform>{GhostTransform{}} : local.transforms;
   std::vector<Peer> all(p);
   const auto consider = [&](std::int32_t s, std::int32_t t) {
-    const Vec3 y = transforms_[static_cast<std::size_t>(t)].apply_point(x[static_cast<std::size_t>(s)]);
+    const Vec3 y =
+        transforms_[static_cast<std::size_t>(t)].apply_point(x[static_cast<std::size_t>(s)]);
     for (std::size_t r = 0; r < p; ++r) {
       if (r == me) continue;
       const double* b = &box[6 * r];
       bool in = true;
-      for (int a = 0; a < 3 && in; ++a)
-        in = y[a] >= b[a] - radius && y[a] <= b[3 + a] + radius;
+      for (int a = 0; a < 3 && in; ++a) in = y[a] >= b[a] - radius && y[a] <= b[3 + a] + radius;
       if (in) all[r].source.push_back(s), all[r].tindex.push_back(t);
     }
   };
   for (std::size_t i = 0; i < n; ++i) consider(static_cast<std::int32_t>(i), 0);
-  for (std::size_t g = 0; g < local.size(); ++g) consider(local.source[g], local.transform_index[g]);
+  for (std::size_t g = 0; g < local.size(); ++g)
+    consider(local.source[g], local.transform_index[g]);
   std::vector<std::int64_t> cnt(p, 0);
   for (std::size_t r = 0; r < p; ++r) cnt[r] = static_cast<std::int64_t>(all[r].source.size());
   const std::vector<std::int64_t> in = alltoall(c, cnt);
@@ -156,7 +156,8 @@ void RemoteHalo::exchange(const Comm& c, ParticleStore& ps, std::span<const int>
   exchange_bytes(c, send, recv, 12);
   for (const Peer& q : p_)
     if (q.recv > 0)
-      ps.unpack_rows(fields, first + q.recv_at, q.recv, recv[static_cast<std::size_t>(q.rank)].data());
+      ps.unpack_rows(fields, first + q.recv_at, q.recv,
+                     recv[static_cast<std::size_t>(q.rank)].data());
 }
 
 }  // namespace csph::par

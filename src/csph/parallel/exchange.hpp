@@ -31,8 +31,8 @@ class RemoteHalo {
   // `radius`, contains its image. Collective (bounding boxes all-gathered, counts all-to-all).
   void build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double radius);
   void clear();
-  std::size_t size() const { return n_recv_; }          // remote ghosts on this rank
-  std::size_t sent() const { return n_send_; }          // rows this rank sends per exchange
+  std::size_t size() const { return n_recv_; }              // remote ghosts on this rank
+  std::size_t sent() const { return n_send_; }              // rows this rank sends per exchange
   const std::vector<int>& peers() const { return peers_; }  // ranks exchanged with
   // Fills the remote ghost rows [first, first + size()) of `fields` (halo columns) by
   // non-blocking sends and receives. Collective among peers.

@@ -79,8 +79,7 @@ void Simulation::distribute() {
       "parallel: {} ranks, decomposition {}, {} prebalancing iterations; owned particles per "
       "rank at start: {}",
       comm_.size(), decomp_->name(),
-      decomp_->name() == "vd3" ? cfg_.parallel.prebalance_iterations : 0,
-      fmt::join(count, " ")));
+      decomp_->name() == "vd3" ? cfg_.parallel.prebalance_iterations : 0, fmt::join(count, " ")));
   load_mark_ = 0;
 }
 
@@ -110,8 +109,8 @@ void Simulation::balance_and_migrate() {
   const double load = rebuilds_ > 1 ? measured_load() : static_cast<double>(ps_.n_owned());
   const std::vector<double> loads = comm_.allgather(load);
   const double lsum = std::accumulate(loads.begin(), loads.end(), 0.0);
-  imbalance_.push_back(lsum > 0 ? *std::max_element(loads.begin(), loads.end()) * loads.size() / lsum
-                                : 1.0);
+  imbalance_.push_back(
+      lsum > 0 ? *std::max_element(loads.begin(), loads.end()) * loads.size() / lsum : 1.0);
   const int iters = rebuilds_ > 1 ? cfg_.parallel.balance_iterations : 0;
   for (int it = 0; it <= iters; ++it) {
     if (it > 0) {
@@ -126,7 +125,8 @@ void Simulation::balance_and_migrate() {
   }
   rank_particles_ = comm_.allgather(static_cast<std::int64_t>(ps_.n_owned()));
   const double nsum = static_cast<double>(particles_global());
-  const double nmax = static_cast<double>(*std::max_element(rank_particles_.begin(), rank_particles_.end()));
+  const double nmax =
+      static_cast<double>(*std::max_element(rank_particles_.begin(), rank_particles_.end()));
   count_imbalance_.push_back(nsum > 0 ? nmax * static_cast<double>(comm_.size()) / nsum : 1.0);
 }
 
@@ -183,9 +183,8 @@ Simulation::Report Simulation::report() const {
   r.particle_steps = particle_steps_;
   if (!comm_.is_mpi()) return r;
   const Totals& g = removed_.removed;
-  std::vector<double> s{g.mass,          g.momentum.x,    g.momentum.y,    g.momentum.z,
-                        g.kinetic,       g.internal,      wall_impulse_.x, wall_impulse_.y,
-                        wall_impulse_.z};
+  std::vector<double> s{g.mass,     g.momentum.x,    g.momentum.y,    g.momentum.z,   g.kinetic,
+                        g.internal, wall_impulse_.x, wall_impulse_.y, wall_impulse_.z};
   comm_.sum_in_place(s);
   r.removed.removed = {s[0], {s[1], s[2], s[3]}, s[4], s[5]};
   r.wall_impulse = {s[6], s[7], s[8]};
