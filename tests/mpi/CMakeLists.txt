@@ -8,6 +8,7 @@ foreach(src ${_mpi})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE csph_mpi_main)
+  target_compile_definitions(${name} PRIVATE CSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(csph_mpi_tests ${name})
   foreach(n 1 2 4)
     add_test(NAME ${name}_np${n}

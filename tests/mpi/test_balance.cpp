@@ -15,7 +15,9 @@ namespace {
 
 constexpr int kMaxIterations = 150;
 
-const par::Comm& world() { return par::Comm::world(); }
+const par::Comm& world() {
+  return par::Comm::world();
+}
 
 double imbalance(const ParticleStore& ps) {
   const auto c = world().allgather(static_cast<std::int64_t>(ps.n_owned()));
@@ -29,7 +31,8 @@ void run_case(const std::vector<Vec3>& pts, const char* name) {
   std::vector<Vec3> lattice;
   for (int i = 0; i < 20; ++i)
     for (int j = 0; j < 20; ++j)
-      for (int k = 0; k < 20; ++k) lattice.push_back({(i + 0.5) / 20, (j + 0.5) / 20, (k + 0.5) / 20});
+      for (int k = 0; k < 20; ++k)
+        lattice.push_back({(i + 0.5) / 20, (j + 0.5) / 20, (k + 0.5) / 20});
   par::RcbDecomposition rcb(world().size());
   rcb.initialize(lattice, rs);
   par::DecompositionOptions opt;  // xi = 0.2, I0 = 0.01, sigma = 0.25
@@ -58,9 +61,10 @@ void run_case(const std::vector<Vec3>& pts, const char* name) {
     if (reached < 0 && last <= 1.10) reached = it;
   }
   if (world().root())
-    std::printf("[ %s ] %d ranks: max/mean %.3f at the start, <= 1.10 after %d iterations, %.4f "
-                "after %d\n",
-                name, world().size(), start, reached, last, kMaxIterations);
+    std::printf(
+        "[ %s ] %d ranks: max/mean %.3f at the start, <= 1.10 after %d iterations, %.4f "
+        "after %d\n",
+        name, world().size(), start, reached, last, kMaxIterations);
   EXPECT_GT(reached, world().size() > 1 ? 0 : -2) << name;
   EXPECT_LE(last, 1.10) << name;
   EXPECT_EQ(world().sum(static_cast<std::int64_t>(ps.n_owned())),

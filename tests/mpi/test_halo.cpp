@@ -18,7 +18,9 @@
 namespace csph {
 namespace {
 
-const par::Comm& world() { return par::Comm::world(); }
+const par::Comm& world() {
+  return par::Comm::world();
+}
 
 std::vector<BoundarySpec> bounds() {
   BoundarySpec sym;  // x = 0, fluid at x >= 0
@@ -120,9 +122,9 @@ void run_case(const std::string& policy) {
   for (std::size_t k = 0; k < n; ++k) all.push_back({static_cast<std::int64_t>(k), xg[k]});
   for (std::size_t g2 = 0; g2 < gplan.size(); ++g2) {
     const auto s = static_cast<std::size_t>(gplan.source[g2]);
-    all.push_back({static_cast<std::int64_t>(s),
-                   gplan.transforms[static_cast<std::size_t>(gplan.transform_index[g2])]
-                       .apply_point(xg[s])});
+    all.push_back(
+        {static_cast<std::int64_t>(s),
+         gplan.transforms[static_cast<std::size_t>(gplan.transform_index[g2])].apply_point(xg[s])});
   }
 
   // This rank's ghosts: boundary images of its owned particles, then the MPI halo.
@@ -167,14 +169,19 @@ void run_case(const std::string& policy) {
   EXPECT_GT(expected, 5000);
   if (world().root())
     std::printf("[ %s ] %d ranks: %lld pairs checked, MPI ghosts on rank 0: %zu\n", policy.c_str(),
-                world().size(), static_cast<long long>(world().sum(static_cast<std::int64_t>(checked))),
+                world().size(),
+                static_cast<long long>(world().sum(static_cast<std::int64_t>(checked))),
                 remote.size());
   else
     world().sum(static_cast<std::int64_t>(checked));
 }
 
-TEST(Halo, CompleteAfterMigrationVd3) { run_case("vd3"); }
-TEST(Halo, CompleteAfterMigrationStatic) { run_case("static"); }
+TEST(Halo, CompleteAfterMigrationVd3) {
+  run_case("vd3");
+}
+TEST(Halo, CompleteAfterMigrationStatic) {
+  run_case("static");
+}
 
 }  // namespace
 }  // namespace csph
