@@ -17,7 +17,9 @@ namespace {
 
 constexpr int kSteps = 50;
 
-const par::Comm& world() { return par::Comm::world(); }
+const par::Comm& world() {
+  return par::Comm::world();
+}
 
 struct State {
   std::vector<double> rho, vx, vy, vz;
@@ -59,7 +61,8 @@ SimulationConfig deck(const char* name) {
 }
 
 void compare(const char* name) {
-  const int extra = std::getenv("CSPH_COMPARE_STEPS") ? std::atoi(std::getenv("CSPH_COMPARE_STEPS")) : 0;
+  const int extra =
+      std::getenv("CSPH_COMPARE_STEPS") ? std::atoi(std::getenv("CSPH_COMPARE_STEPS")) : 0;
   const int total = std::max(kSteps, extra);
   Simulation dist(deck(name), world());
   dist.initialize();
@@ -79,19 +82,24 @@ void compare(const char* name) {
       if (k == kSteps) at50 = difference(d_states.front(), gather(one, n));
       if (k == total) at_end = difference(d_states.back(), gather(one, n));
     }
-    std::printf("[ %s ] %d ranks vs 1: after %d steps rho %.3e, v %.3e; after %d steps (t = %.4g "
-                "us) rho %.3e, v %.3e; imbalance %.3f, MPI ghosts on rank 0: %lld\n",
-                name, world().size(), kSteps, at50.first, at50.second, total, one.time(),
-                at_end.first, at_end.second, dist.imbalance(),
-                dist.rank_halo().empty() ? 0LL : static_cast<long long>(dist.rank_halo()[0]));
+    std::printf(
+        "[ %s ] %d ranks vs 1: after %d steps rho %.3e, v %.3e; after %d steps (t = %.4g "
+        "us) rho %.3e, v %.3e; imbalance %.3f, MPI ghosts on rank 0: %lld\n",
+        name, world().size(), kSteps, at50.first, at50.second, total, one.time(), at_end.first,
+        at_end.second, dist.imbalance(),
+        dist.rank_halo().empty() ? 0LL : static_cast<long long>(dist.rank_halo()[0]));
   }
   world().barrier();
   EXPECT_LE(at50.first, 1e-10) << name;
   EXPECT_LE(at50.second, 1e-10) << name;
 }
 
-TEST(Compare, Sedov) { compare("sedov.toml"); }
-TEST(Compare, PlateImpactB4C) { compare("plate_impact_b4c_b.toml"); }
+TEST(Compare, Sedov) {
+  compare("sedov.toml");
+}
+TEST(Compare, PlateImpactB4C) {
+  compare("plate_impact_b4c_b.toml");
+}
 
 TEST(Failure, NonPhysicalStateOnOneRankStopsAll) {
   SimulationConfig c = deck("sedov.toml");

@@ -221,7 +221,7 @@ TEST(DeckErrors, OutOfRange) {
 TEST(DeckErrors, ParallelKeys) {
   const std::string b = std::string(kBase) + "\n[parallel]\n";
   expect_error(b + "decomposition = \"rcb\"\n",
-               {"parallel.decomposition", "\"vd3\"", "\"static\""});
+               {"test.toml:14:", "parallel.decomposition", "'rcb' is not one of 'vd3', 'static'"});
   expect_error(b + "load = \"seconds\"\n", {"parallel.load"});
   expect_error(b + "prebalance_iterations = -1\n", {"parallel.prebalance_iterations"});
   expect_error(b + "balance_iterations = 1.5\n", {"parallel.balance_iterations"});

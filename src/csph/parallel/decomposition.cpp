@@ -86,6 +86,18 @@ int Vd3Decomposition::owner(const Vec3& x) const {
   return best;
 }
 
+bool Vd3Decomposition::may_be_near(const Vec3& y, int rank, double rs) const {
+  const auto a = static_cast<std::size_t>(rank);
+  const double da = norm2(y - g_[a]);
+  for (std::size_t k = 0; k < g_.size(); ++k) {
+    if (k == a) continue;
+    const double gak = norm(g_[k] - g_[a]);
+    // Signed distance of y from the bisector of a and k, positive on a's side.
+    if (gak > 0 && (norm2(y - g_[k]) - da) / (2.0 * gak) < -rs) return false;
+  }
+  return true;
+}
+
 Vd3Decomposition::Sums Vd3Decomposition::make_sums() const {
   const auto p = static_cast<std::size_t>(ranks_);
   return {std::vector<double>(p, 0.0), std::vector<double>(p, 0.0), std::vector<double>(3 * p, 0.0),

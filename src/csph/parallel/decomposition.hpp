@@ -39,6 +39,9 @@ class Decomposition {
   virtual void rebalance(const Comm& c, std::span<const Vec3> owned_x, double load,
                          double search_radius) = 0;
   virtual int owner(const Vec3& x) const = 0;
+  // False only if y is certainly farther than rs from every point `rank` owns (narrows the
+  // halo; the default knows nothing).
+  virtual bool may_be_near(const Vec3& /*y*/, int /*rank*/, double /*rs*/) const { return true; }
   int ranks() const { return ranks_; }
 
  protected:
@@ -81,6 +84,9 @@ class Vd3Decomposition final : public Decomposition {
   void rebalance(const Comm& c, std::span<const Vec3> owned_x, double load,
                  double search_radius) override;
   int owner(const Vec3& x) const override;
+  // y is within rs of the cell of `rank` only if it is within rs of each of the cell's
+  // bisector half-spaces (E120).
+  bool may_be_near(const Vec3& y, int rank, double rs) const override;
 
   const std::vector<Vec3>& generators() const { return g_; }
   void set_generators(std::vector<Vec3> g) { g_ = std::move(g); }

@@ -93,8 +93,8 @@ void RemoteHalo::clear() {
   n_recv_ = n_send_ = 0;
 }
 
-void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& local,
-                       double radius) {
+void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double radius,
+                       const Decomposition* dec) {
   clear();
   if (!c.is_mpi()) return;
   const auto p = static_cast<std::size_t>(c.size());
@@ -121,6 +121,7 @@ void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& l
       const double* b = &box[6 * r];
       bool in = true;
       for (int a = 0; a < 3 && in; ++a) in = y[a] >= b[a] - radius && y[a] <= b[3 + a] + radius;
+      if (in && dec) in = dec->may_be_near(y, static_cast<int>(r), radius);
       if (in) all[r].source.push_back(s), all[r].tindex.push_back(t);
     }
   };

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "csph/parallel/comm.hpp"
+#include "csph/parallel/decomposition.hpp"
 #include "csph/particles/halo.hpp"
 
 namespace csph::par {
@@ -29,7 +30,9 @@ class RemoteHalo {
   // The send lists: owned particle s, under the identity and under each transform the local
   // boundary plan applies to it, goes to every other rank whose owned bounding box, expanded by
   // `radius`, contains its image. Collective (bounding boxes all-gathered, counts all-to-all).
-  void build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double radius);
+  // `dec` (optional) narrows the boxes by Decomposition::may_be_near.
+  void build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double radius,
+             const Decomposition* dec = nullptr);
   void clear();
   std::size_t size() const { return n_recv_; }              // remote ghosts on this rank
   std::size_t sent() const { return n_send_; }              // rows this rank sends per exchange

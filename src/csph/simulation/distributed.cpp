@@ -133,7 +133,7 @@ void Simulation::balance_and_migrate() {
 void Simulation::build_remote_halo(double margin) {
   if (!comm_.is_mpi()) return;
   PhaseTimer::Scope sc(timer_, ph_mpi_);
-  remote_.build(comm_, ps_, halo_, margin);
+  remote_.build(comm_, ps_, halo_, margin, decomp_.get());
   rank_halo_ = comm_.allgather(static_cast<std::int64_t>(remote_.size()));
 }
 
