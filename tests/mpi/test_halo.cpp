@@ -133,7 +133,7 @@ void run_case(const std::string& policy) {
   HaloPlan plan;
   build_boundary_ghosts(bs, xo, margin, plan);
   par::RemoteHalo remote;
-  remote.build(world(), ps, plan, margin, dec.get());
+  remote.build(world(), ps, plan, skin, dec.get());
   ps.resize_ghosts(plan.size() + remote.size());
   ps.fill_ghosts(plan.source, plan.transforms, plan.transform_index);
   remote.exchange(world(), ps, ps.halo_fields(), no + plan.size());

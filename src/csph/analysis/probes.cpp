@@ -82,38 +82,47 @@ std::string ProbeSet::header() const {
   return h;
 }
 
-void ProbeSet::sample(double t, const ParticleStore& ps, std::ostream& out, bool force) {
+void ProbeSet::sample(double t, const ParticleStore& ps, std::ostream& out, bool force,
+                      const par::Comm& comm) {
   bool due = force;
   for (std::size_t p = 0; p < defs_.size(); ++p) due = due || t >= last_[p] + defs_[p].every;
   if (!due || defs_.empty()) return;
-  const auto id = ps[F::id];
-  std::string row = fmt::format("{:.9g}", t);
+  // Per column: the sum over this rank's particles of the probe and their count; a distributed
+  // run sums both over the ranks, so each value comes from the rank(s) holding the particles.
+  std::vector<double> sum, cnt;
   for (std::size_t p = 0; p < defs_.size(); ++p) {
     last_[p] = t;
-    if (defs_[p].interface) {
-      row += layer_average(p, ps);
-      continue;
+    if (defs_[p].interface)
+      layer_sums(p, ps, sum, cnt);
+    else
+      tracer_sums(p, ps, sum, cnt);
+  }
+  if (comm.is_mpi()) {
+    comm.sum_in_place(sum);
+    comm.sum_in_place(cnt);
+  }
+  std::string row = fmt::format("{:.9g}", t);
+  for (std::size_t k = 0; k < sum.size(); ++k)
+    row += cnt[k] > 0 ? fmt::format(",{:.9g}", cnt[k] == 1 ? sum[k] : sum[k] / cnt[k]) : ",nan";
+  if (comm.root()) out << row << '\n';
+}
+
+void ProbeSet::tracer_sums(std::size_t p, const ParticleStore& ps, std::vector<double>& sum,
+                           std::vector<double>& cnt) const {
+  const auto id = ps[F::id];
+  std::size_t idx = ps.n_owned();
+  for (std::size_t i = 0; i < ps.n_owned(); ++i)
+    if (id[i] == ids_[p]) {
+      idx = i;
+      break;
     }
-    std::size_t idx = ps.n_owned();
-    for (std::size_t i = 0; i < ps.n_owned(); ++i)
-      if (id[i] == ids_[p]) {
-        idx = i;
-        break;
-      }
-    for (int f : defs_[p].fields) {
-      const FieldSpec& s = kFieldTable[f];
-      const int nc = components(s.type);
-      const bool ok = idx < ps.n_owned() && ps.enabled(f);
-      for (int c = 0; c < nc; ++c) {
-        if (!ok) {
-          row += ",nan";
-          continue;
-        }
-        row += fmt::format(",{:.9g}", component(ps, f, idx, c));
-      }
+  for (int f : defs_[p].fields) {
+    const bool ok = idx < ps.n_owned() && ps.enabled(f);
+    for (int c = 0; c < components(kFieldTable[f].type); ++c) {
+      sum.push_back(ok ? component(ps, f, idx, c) : 0.0);
+      cnt.push_back(ok ? 1.0 : 0.0);
     }
   }
-  out << row << '\n';
 }
 
 double ProbeSet::component(const ParticleStore& ps, int f, std::size_t idx, int c) {
@@ -133,27 +142,24 @@ double ProbeSet::component(const ParticleStore& ps, int f, std::size_t idx, int 
   return 0;
 }
 
-// Average of each field component over the particles of the layer still present.
-std::string ProbeSet::layer_average(std::size_t p, const ParticleStore& ps) const {
+// Sum of each field component over the particles of the layer still present.
+void ProbeSet::layer_sums(std::size_t p, const ParticleStore& ps, std::vector<double>& sum,
+                          std::vector<double>& cnt) const {
   const auto id = ps[F::id];
   const auto& layer = layer_[p];
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < ps.n_owned(); ++i)
     if (std::binary_search(layer.begin(), layer.end(), id[i])) idx.push_back(i);
-  std::string row;
   for (int f : defs_[p].fields) {
-    const int nc = components(kFieldTable[f].type);
-    for (int c = 0; c < nc; ++c) {
-      if (idx.empty() || !ps.enabled(f)) {
-        row += ",nan";
-        continue;
-      }
-      double sum = 0;
-      for (std::size_t i : idx) sum += component(ps, f, i, c);
-      row += fmt::format(",{:.9g}", sum / static_cast<double>(idx.size()));
+    const bool ok = !idx.empty() && ps.enabled(f);
+    for (int c = 0; c < components(kFieldTable[f].type); ++c) {
+      double s = 0;
+      if (ok)
+        for (std::size_t i : idx) s += component(ps, f, i, c);
+      sum.push_back(s);
+      cnt.push_back(ok ? static_cast<double>(idx.size()) : 0.0);
     }
   }
-  return row;
 }
 
 std::string ProbeSet::save_state() const {

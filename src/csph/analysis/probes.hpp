@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "csph/parallel/comm.hpp"
 #include "csph/particles/store.hpp"
 
 namespace csph {
@@ -35,15 +36,20 @@ class ProbeSet {
   void init(std::vector<ProbeDef> defs, const ParticleStore& ps);
   bool empty() const { return defs_.empty(); }
   std::string header() const;
-  // Appends one row if any probe is due at time t (force: always).
-  void sample(double t, const ParticleStore& ps, std::ostream& out, bool force = false);
+  // Appends one row if any probe is due at time t (force: always). Distributed: collective; the
+  // values come from the ranks that own the probes' particles, the root writes the row.
+  void sample(double t, const ParticleStore& ps, std::ostream& out, bool force = false,
+              const par::Comm& comm = par::Comm());
   // Tracked ids and last sample times, for checkpoints.
   std::string save_state() const;
   void load_state(const std::string& s);
 
  private:
   static double component(const ParticleStore& ps, int f, std::size_t idx, int c);
-  std::string layer_average(std::size_t p, const ParticleStore& ps) const;
+  void tracer_sums(std::size_t p, const ParticleStore& ps, std::vector<double>& sum,
+                   std::vector<double>& cnt) const;
+  void layer_sums(std::size_t p, const ParticleStore& ps, std::vector<double>& sum,
+                  std::vector<double>& cnt) const;
   std::vector<ProbeDef> defs_;
   std::vector<std::int64_t> ids_;
   std::vector<std::vector<std::int64_t>> layer_;  // interface probes: the layer's ids (sorted)

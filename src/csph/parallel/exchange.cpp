@@ -93,7 +93,7 @@ void RemoteHalo::clear() {
   n_recv_ = n_send_ = 0;
 }
 
-void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double radius,
+void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double skin,
                        const Decomposition* dec) {
   clear();
   if (!c.is_mpi()) return;
@@ -101,14 +101,20 @@ void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& l
   const auto me = static_cast<std::size_t>(c.rank());
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
-  // Owned bounding boxes of all ranks (an empty rank: lo = +inf, hi = -inf, contains nothing).
-  std::vector<double> box(6 * p, 0.0);
+  const auto h = ps[F::smoothing_length];
+  // Owned bounding boxes and largest search radius of all ranks (an empty rank: lo = +inf,
+  // hi = -inf, contains nothing).
+  std::vector<double> box(7 * p, 0.0);
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (std::size_t i = 0; i < n; ++i)
+  double rmax = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], x[i][a]), hi[a] = std::max(hi[a], x[i][a]);
+    rmax = std::max(rmax, (1.0 + skin) * h[i]);
+  }
   for (int a = 0; a < 3; ++a)
-    box[6 * me + static_cast<std::size_t>(a)] = lo[a],
-                 box[6 * me + 3 + static_cast<std::size_t>(a)] = hi[a];
+    box[7 * me + static_cast<std::size_t>(a)] = lo[a],
+                 box[7 * me + 3 + static_cast<std::size_t>(a)] = hi[a];
+  box[7 * me + 6] = rmax;
   c.sum_in_place(box);
   transforms_ =
       local.transforms.empty() ? std::vector<GhostTransform>{GhostTransform{}} : local.transforms;
@@ -116,9 +122,11 @@ void RemoteHalo::build(const Comm& c, const ParticleStore& ps, const HaloPlan& l
   const auto consider = [&](std::int32_t s, std::int32_t t) {
     const Vec3 y =
         transforms_[static_cast<std::size_t>(t)].apply_point(x[static_cast<std::size_t>(s)]);
+    const double rs = (1.0 + skin) * h[static_cast<std::size_t>(s)];
     for (std::size_t r = 0; r < p; ++r) {
       if (r == me) continue;
-      const double* b = &box[6 * r];
+      const double* b = &box[7 * r];
+      const double radius = rs + b[6];
       bool in = true;
       for (int a = 0; a < 3 && in; ++a) in = y[a] >= b[a] - radius && y[a] <= b[3 + a] + radius;
       if (in && dec) in = dec->may_be_near(y, static_cast<int>(r), radius);

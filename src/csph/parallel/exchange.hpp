@@ -28,10 +28,11 @@ MigrationStats migrate(const Comm& c, ParticleStore& ps, std::span<const int> de
 class RemoteHalo {
  public:
   // The send lists: owned particle s, under the identity and under each transform the local
-  // boundary plan applies to it, goes to every other rank whose owned bounding box, expanded by
-  // `radius`, contains its image. Collective (bounding boxes all-gathered, counts all-to-all).
+  // boundary plan applies to it, goes to every other rank A whose owned bounding box, expanded
+  // by R_s + R_A, contains its image (R = (1 + skin) h, R_A the largest of A's owned particles:
+  // the pair criterion of the list). Collective (boxes all-gathered, counts all-to-all).
   // `dec` (optional) narrows the boxes by Decomposition::may_be_near.
-  void build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double radius,
+  void build(const Comm& c, const ParticleStore& ps, const HaloPlan& local, double skin,
              const Decomposition* dec = nullptr);
   void clear();
   std::size_t size() const { return n_recv_; }              // remote ghosts on this rank

@@ -130,10 +130,10 @@ void Simulation::balance_and_migrate() {
   count_imbalance_.push_back(nsum > 0 ? nmax * static_cast<double>(comm_.size()) / nsum : 1.0);
 }
 
-void Simulation::build_remote_halo(double margin) {
+void Simulation::build_remote_halo() {
   if (!comm_.is_mpi()) return;
   PhaseTimer::Scope sc(timer_, ph_mpi_);
-  remote_.build(comm_, ps_, halo_, margin, decomp_.get());
+  remote_.build(comm_, ps_, halo_, cfg_.run.neighbor_skin, decomp_.get());
   rank_halo_ = comm_.allgather(static_cast<std::int64_t>(remote_.size()));
 }
 

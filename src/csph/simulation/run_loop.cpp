@@ -119,7 +119,8 @@ RunStatus Simulation::run(const std::string& out_dir) {
              o.snapshot_times[next_time_index_] <= eps_t)
         ++next_time_index_;
       write_snapshot_now();  // initial state
-      if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_, true);
+      if (probes_csv_.is_open() || comm_.is_mpi())
+        probes_.sample(t_, ps_, probes_csv_, true, comm_);
     }
     while (t_ < t_end - eps_t) {
       // max_steps counts from the start of the run, not of this process, so that a restarted
@@ -137,7 +138,8 @@ RunStatus Simulation::run(const std::string& out_dir) {
       }
       step();
       particle_steps_ += static_cast<std::int64_t>(ps_.n_owned());
-      if (probes_csv_.is_open()) probes_.sample(t_, ps_, probes_csv_);
+      if (probes_csv_.is_open() || comm_.is_mpi())
+        probes_.sample(t_, ps_, probes_csv_, false, comm_);
       bool snap = false;
       while (next_time_index_ < o.snapshot_times.size() &&
              o.snapshot_times[next_time_index_] <= t_ + eps_t) {

@@ -307,7 +307,7 @@ void Simulation::build_list() {
   std::vector<Vec3> xo(ps_[F::position].begin(), ps_[F::position].begin() + static_cast<long>(n));
   build_boundary_ghosts(cfg_.boundaries, xo, margin, halo_);
   image_source_ = periodic_image_sources(halo_);  // periodic pairs once (performance.md 8)
-  build_remote_halo(margin);  // MPI ghosts after the boundary ghosts; never pairs-once (-1)
+  build_remote_halo();  // MPI ghosts after the boundary ghosts; never pairs-once (-1)
   image_source_.resize(halo_.size() + remote_.size(), -1);
   apply_halo();
   const auto hh = ps_[F::smoothing_length];

@@ -94,9 +94,9 @@ class Simulation {
   void balance_and_migrate();  // at a rebuild: rebalance, send particles to their owners
   void apply_halo();           // boundary ghosts, then MPI ghosts (every halo field)
   void apply_halo(std::initializer_list<int> fields);
-  void build_remote_halo(double margin);  // MPI ghosts of the present owned set
-  void global_vote();      // dt: the minimum over ranks, limiter and particle of its rank
-  double measured_load();  // this rank's compute seconds since the last call (or count)
+  void build_remote_halo();  // MPI ghosts of the present owned set
+  void global_vote();        // dt: the minimum over ranks, limiter and particle of its rank
+  double measured_load();    // this rank's compute seconds since the last call (or count)
   // Sums and minima over ranks of what summary.json reports (identity when serial).
   struct Report {
     Totals now;
