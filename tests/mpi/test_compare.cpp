@@ -54,17 +54,17 @@ std::pair<double, double> difference(const State& a, const State& b) {
   return {drho, vmax > 0 ? dv / vmax : dv};
 }
 
-SimulationConfig deck(const char* name) {
-  SimulationConfig c = load_deck(std::string(CSPH_SOURCE_DIR) + "/decks/" + name);
+SimulationConfig deck(const char* name, const std::vector<std::string>& sets = {}) {
+  SimulationConfig c = load_deck(std::string(CSPH_SOURCE_DIR) + "/decks/" + name, sets);
   c.parallel.load = "count";  // reproducible partitions (the measured time is not)
   return c;
 }
 
-void compare(const char* name) {
+void compare(const char* name, const std::vector<std::string>& sets = {}) {
   const int extra =
       std::getenv("CSPH_COMPARE_STEPS") ? std::atoi(std::getenv("CSPH_COMPARE_STEPS")) : 0;
   const int total = std::max(kSteps, extra);
-  Simulation dist(deck(name), world());
+  Simulation dist(deck(name, sets), world());
   dist.initialize();
   const auto n = static_cast<std::size_t>(dist.particles_global());
   std::vector<State> d_states;
@@ -74,7 +74,7 @@ void compare(const char* name) {
   }
   std::pair<double, double> at50{0, 0}, at_end{0, 0};
   if (world().root()) {
-    Simulation one(deck(name), par::Comm());
+    Simulation one(deck(name, sets), par::Comm());
     one.initialize();
     ASSERT_EQ(static_cast<std::size_t>(one.particles_global()), n);
     for (int k = 1; k <= total; ++k) {
@@ -99,6 +99,11 @@ TEST(Compare, Sedov) {
 }
 TEST(Compare, PlateImpactB4C) {
   compare("plate_impact_b4c_b.toml");
+}
+// The coarse shell (20884 particles; about a minute at 4 ranks here): run with
+// --gtest_also_run_disabled_tests --gtest_filter='Compare.DISABLED_ShellCoarse'.
+TEST(Compare, DISABLED_ShellCoarse) {
+  compare("shell.toml", {"model.spacing=2.0"});
 }
 
 TEST(Failure, NonPhysicalStateOnOneRankStopsAll) {

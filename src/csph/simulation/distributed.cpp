@@ -188,11 +188,9 @@ Simulation::Report Simulation::report() const {
   comm_.sum_in_place(s);
   r.removed.removed = {s[0], {s[1], s[2], s[3]}, s[4], s[5]};
   r.wall_impulse = {s[6], s[7], s[8]};
-  std::vector<std::int64_t> k{removed_.count, removed_.escaped, r.particles, r.pairs_total,
-                              r.particle_steps};
-  comm_.sum_in_place(k);
-  r.removed.count = k[0], r.removed.escaped = k[1], r.particles = k[2], r.pairs_total = k[3],
-  r.particle_steps = k[4];
+  std::vector<std::int64_t> k{removed_.count, removed_.escaped, r.particles, r.pairs_total};
+  comm_.sum_in_place(k);  // particle_steps_ counts all ranks already
+  r.removed.count = k[0], r.removed.escaped = k[1], r.particles = k[2], r.pairs_total = k[3];
   r.min_pair_ratio = comm_.min(min_pair_ratio_);
   r.min_energy.resize(materials_.size(), 1e300);
   comm_.min_in_place(r.min_energy);

@@ -137,7 +137,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
         vote_.limiter = "output";
       }
       step();
-      particle_steps_ += static_cast<std::int64_t>(ps_.n_owned());
+      particle_steps_ += particles_global();  // over all ranks (cached at the last rebuild)
       if (probes_csv_.is_open() || comm_.is_mpi())
         probes_.sample(t_, ps_, probes_csv_, false, comm_);
       bool snap = false;
