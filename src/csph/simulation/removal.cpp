@@ -41,19 +41,28 @@ void Simulation::remove_particles() {
     gone.kinetic += 0.5 * mass[i] * (norm2(vh[i]) - norm2(vp[i] - vh[i]));
     gone.internal += mass[i] * u[i];
   }
-  if (count == 0) return;
-  ps_.compact_owned(keep);
-  removed_.count += count;
-  removed_.escaped += escaped;
-  removed_.removed.mass += gone.mass;
-  removed_.removed.momentum += gone.momentum;
-  removed_.removed.kinetic += gone.kinetic;
-  removed_.removed.internal += gone.internal;
+  if (count > 0) {
+    ps_.compact_owned(keep);
+    removed_.count += count;
+    removed_.escaped += escaped;
+    removed_.removed.mass += gone.mass;
+    removed_.removed.momentum += gone.momentum;
+    removed_.removed.kinetic += gone.kinetic;
+    removed_.removed.internal += gone.internal;
+  }
+  // The log line counts all ranks (every rank is here at the same rebuild).
+  std::vector<double> all{static_cast<double>(count),
+                          static_cast<double>(escaped),
+                          gone.mass,
+                          gone.kinetic + gone.internal,
+                          static_cast<double>(removed_.count),
+                          static_cast<double>(removed_.escaped)};
+  if (comm_.is_mpi()) comm_.sum_in_place(all);
+  if (all[0] == 0) return;
   log(fmt::format(
       "t = {:.6g} us, step {}: removed {} expanded and {} escaped particles (mass {:.6g} mg, "
       "energy {:.6g} J); {} removed so far ({} escaped)",
-      t_, step_, count - escaped, escaped, gone.mass, gone.kinetic + gone.internal, removed_.count,
-      removed_.escaped));
+      t_, step_, all[0] - all[1], all[1], all[2], all[3], all[4], all[5]));
 }
 
 }  // namespace csph
