@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -147,10 +149,25 @@ TEST(RunOutputs, RootWritesRunWideValuesAndARestartContinuesTheRun) {
     const auto restarted = by_id(last_snap, rows);
     EXPECT_EQ(std::int64_t(rows), n_all);
     ASSERT_EQ(restarted.size(), uninterrupted.size());
+    // Serially the restart is bitwise; distributed, the rows go to their owners under a fresh
+    // decomposition and the list is rebuilt, so sums run in another order: issue 11's 1e-10,
+    // relative to the largest density and the largest velocity component.
+    double rho_max = 0, v_max = 0, d_rho = 0, d_v = 0;
     for (const auto& [id, v] : uninterrupted) {
       ASSERT_TRUE(restarted.count(id)) << id;
-      EXPECT_EQ(restarted.at(id), v) << "particle " << id;
+      const auto& w = restarted.at(id);
+      rho_max = std::max(rho_max, std::abs(v[0]));
+      d_rho = std::max(d_rho, std::abs(w[0] - v[0]));
+      for (int k = 1; k < 4; ++k) {
+        v_max = std::max(v_max, std::abs(v[k]));
+        d_v = std::max(d_v, std::abs(w[k] - v[k]));
+      }
+      if (world.size() == 1) {
+        EXPECT_EQ(w, v) << "particle " << id;
+      }
     }
+    EXPECT_LE(d_rho, 1e-10 * rho_max);
+    EXPECT_LE(d_v, 1e-10 * v_max);
   }
   world.barrier();
   std::error_code ec;

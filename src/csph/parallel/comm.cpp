@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace csph::par {
@@ -124,6 +125,25 @@ std::vector<std::int64_t> Comm::allgather(std::int64_t v) const {
   std::vector<std::int64_t> out(static_cast<std::size_t>(size_), v);
   if (is_mpi())
     check(MPI_Allgather(&v, 1, MPI_INT64_T, out.data(), 1, MPI_INT64_T, comm_), "MPI_Allgather");
+  return out;
+}
+
+std::vector<double> Comm::allgatherv(const std::vector<double>& v) const {
+  if (!is_mpi()) return v;
+  const auto n = allgather(static_cast<std::int64_t>(v.size()));
+  std::vector<int> counts(n.size()), displs(n.size());
+  std::int64_t total = 0;
+  for (std::size_t r = 0; r < n.size(); ++r) {
+    if (total + n[r] > std::numeric_limits<int>::max())
+      throw std::runtime_error("allgatherv: more than 2^31 values");
+    counts[r] = static_cast<int>(n[r]);
+    displs[r] = static_cast<int>(total);
+    total += n[r];
+  }
+  std::vector<double> out(static_cast<std::size_t>(total));
+  check(MPI_Allgatherv(v.data(), static_cast<int>(v.size()), MPI_DOUBLE, out.data(), counts.data(),
+                       displs.data(), MPI_DOUBLE, comm_),
+        "MPI_Allgatherv");
   return out;
 }
 

@@ -52,6 +52,8 @@ class Comm {
   std::int64_t exclusive_scan(std::int64_t v) const;
   std::vector<double> allgather(double v) const;
   std::vector<std::int64_t> allgather(std::int64_t v) const;
+  // Every rank's vector, concatenated in rank order (lengths may differ).
+  std::vector<double> allgatherv(const std::vector<double>& v) const;
   // Rank `from`'s string on every rank.
   std::string broadcast(const std::string& s, int from) const;
   // The minimum of v over the ranks and the lowest rank holding it.

@@ -47,7 +47,7 @@ int checkpoint_threads(const std::string& path) {
 }  // namespace
 
 void Simulation::log(const std::string& line) {
-  if (!par::Comm::world().root()) return;  // the root writes the log (its lines are run-wide)
+  if (!comm_.root()) return;  // the root writes the log (its lines are run-wide)
   if (log_.is_open()) {
     log_ << line << '\n' << std::flush;
     if (!log_ && !log_failed_) {
@@ -216,9 +216,8 @@ void Simulation::write_checkpoint_file(const std::string& path) {
                  {"threads", omp_get_max_threads()},
                  {"probes_csv_bytes", probes_csv_bytes_now(comm)}};
   if (comm.is_mpi()) st.integers["ranks"] = comm.size();
-  // Replicated state, the same on every rank; the file takes rank 0's. TODO(parallel layer): the
-  // probes' tracked ids, the vote's limiter and the detonator records must be run-wide (chosen
-  // over all ranks) before a checkpoint; today each rank fills them from its own particles.
+  // Replicated state, the same on every rank (probes and detonators are chosen over all ranks,
+  // the vote's limiter broadcast); the file takes rank 0's.
   st.strings = {{"probes", probes_.save_state()},
                 {"vote_limiter", vote_.limiter},
                 {"detonators", detonator_state()}};
@@ -330,12 +329,18 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   parse("detonators", [&](const std::string& s) { load_detonator_state(s); });
   if (auto it = ck.state.strings.find("vote_limiter"); it != ck.state.strings.end())
     vote_.limiter = it->second;
-  // Same list as the writing run; a checkpoint without build state forces a rebuild, and so does
-  // one written by another rank count (TODO(parallel layer): migrate the slab to its owners first).
-  const auto writer_ranks = n.count("ranks") ? n.at("ranks") : std::int64_t{1};
-  force_rebuild_ = (comm.size() > 1 && writer_ranks != comm.size()) || !restore_list();
-  if (force_rebuild_) find_ranges();  // valid for the steps before that rebuild (removal)
-  last_checkpoint_ = path;            // named by a failure before this run writes its own
+  if (comm.is_mpi()) {
+    // The rows to their owners under a fresh decomposition (any writer's rank count), then a
+    // rebuild at the checkpoint's positions: the continuation differs from the uninterrupted run
+    // by round-off (the order of sums) and by the rebuild schedule (docs/parallel.md, I/O).
+    distribute_restart();
+    rebuild();
+  } else {
+    // Same list as the writing run; a checkpoint without build state forces a rebuild.
+    force_rebuild_ = !restore_list();
+    if (force_rebuild_) find_ranges();  // valid for the steps before that rebuild (removal)
+  }
+  last_checkpoint_ = path;  // named by a failure before this run writes its own
 }
 
 double Simulation::next_output_time() const {

@@ -70,10 +70,8 @@ RunStatus Simulation::run(const std::string& out_dir) {
   const double eps_t = 1e-12 * std::max(1.0, t_end);
   const double t_start = t_;
   const par::Comm& comm = par::Comm::world();
-  // Every rank samples the probes (their state stays the same everywhere); the root's rows go to
-  // probes.csv. TODO(parallel layer): a probe's values from the rank that owns its particle
-  // (today the root writes nan for a particle another rank owns), and the tracked particles chosen
-  // over all ranks (ProbeSet::init).
+  // Every rank samples the probes collectively (their state stays the same everywhere; values
+  // come from the rank that owns each probe's particle); the root's rows go to probes.csv.
   std::ostream discard(nullptr);
   std::ostream& probe_rows = probes_csv_.is_open() ? probes_csv_ : discard;
   wall_start_ = wall_seconds();
@@ -99,7 +97,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
              o.snapshot_times[next_time_index_] <= eps_t)
         ++next_time_index_;
       write_snapshot_now();  // initial state
-      if (!probes_.empty()) probes_.sample(t_, ps_, probe_rows, true);
+      if (!probes_.empty()) probes_.sample(t_, ps_, probe_rows, true, comm_);
     }
     while (t_ < t_end - eps_t) {
       // max_steps counts from the start of the run, not of this process, so that a restarted
@@ -118,7 +116,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
       }
       step();
       particle_steps_ += static_cast<std::int64_t>(ps_.n_owned());
-      if (!probes_.empty()) probes_.sample(t_, ps_, probe_rows);
+      if (!probes_.empty()) probes_.sample(t_, ps_, probe_rows, false, comm_);
       bool snap = false;
       while (next_time_index_ < o.snapshot_times.size() &&
              o.snapshot_times[next_time_index_] <= t_ + eps_t) {
@@ -174,8 +172,12 @@ RunStatus Simulation::run(const std::string& out_dir) {
       }
     }
   } catch (const std::exception& e) {
-    // Every rank is here together: I/O failures are agreed (h5::File), and so must be those of
-    // step() (TODO(parallel layer): agree on check_state and the other step failures).
+    // A failure not agreed by all ranks (outside the agreed phases) leaves the others waiting
+    // in a collective: end them all now, with this rank's message.
+    if (comm_.is_mpi() && !failure_agreed_) {
+      fmt::print(stderr, "runtime failure on rank {}: {}\n", comm_.rank(), e.what());
+      comm_.abort(2);
+    }
     status = RunStatus::failed;
     if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr)
       message = fmt::format(
@@ -207,6 +209,7 @@ RunStatus Simulation::run(const std::string& out_dir) {
   }
   log(fmt::format("finished: status {}, t = {:.6g} us, {} steps, {:.3g} s wall",
                   status_name(status), t_, step_, wall_run_));
+  report_ = report();  // collective
   write_summary(status, message);
   return status;
 }
@@ -218,7 +221,8 @@ void Simulation::record_interrupt_at_start(const std::string& out_dir, const std
 }
 
 void Simulation::record_failure_at_start(const std::string& out_dir, const std::string& message) {
-  if (initial_.mass == 0) initial_ = compute_totals(ps_);
+  if (initial_.mass == 0) initial_ = compute_totals(ps_);  // this rank's part
+  report_ = report();
   open_run_dir(out_dir, false);
   try {
     write_snapshot_now();
@@ -277,13 +281,20 @@ void Simulation::write_summary(RunStatus st, const std::string& message) const {
   j["threads"] = omp_get_max_threads();
   j["ranks"] = comm.size();
   if (comm.size() > 1) {
-    // E132: the particle imbalance max_r N_r / mean_r N_r. TODO(parallel layer): the imbalance
-    // of the measured load and the MPI halo sizes, beside these counts.
+    // E132: the particle imbalance max_r N_r / mean_r N_r; the measured-load imbalance and the
+    // MPI halo sizes in "parallel" (docs/parallel.md).
     const auto n_max = *std::max_element(rank_particles.begin(), rank_particles.end());
     j["rank_particles"] = rank_particles;
     j["rank_ghosts"] = rank_ghosts;  // every ghost: symmetry and periodic images and MPI halo
     j["particle_imbalance"] =
         particles_final > 0 ? double(n_max) * comm.size() / double(particles_final) : 1.0;
+    j["parallel"] = {{"decomposition", cfg_.parallel.policy},
+                     {"load", cfg_.parallel.load},
+                     {"rank_particles", rank_particles},
+                     {"rank_halo", rank_halo_},
+                     {"imbalance", imbalance()},
+                     {"imbalance_history", imbalance_},
+                     {"count_imbalance_history", count_imbalance_}};
   }
   j["wall_seconds"] = wall_run;
   j["particle_steps_per_second"] = wall_run > 0 ? particle_steps / wall_run : 0.0;
