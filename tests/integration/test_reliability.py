@@ -6,7 +6,8 @@ and 10; docs/verification.md, Reliability):
 2. SIGHUP during the step loop: exit 3 with a checkpoint, like SIGTERM.
 3. A time step below run.dt_min (E140): exit 2, summary "failed", the message naming the floor
    and the limiting particle's state.
-4. `--set run.dt_max=1e-30` (below the default floor): exit 1 naming both keys.
+4. `--set run.dt_max=1e-30` (below the default floor): exit 1 naming both keys; at the floor the
+   ETA is printed, not a negative overflow.
 5. `csph check` of /dev/zero and of a FIFO: exit 1 at once.
 6. Out of memory (an address-space limit below the estimate): exit 2 naming the phase and the
    estimate, not "std::bad_alloc".
@@ -80,6 +81,14 @@ r = ctx.run(["check", deck, "--set", "run.dt_max=1e-30"])
 ctx.expect_rc(r, 1, "--set run.dt_max=1e-30")
 ctx.check("run.dt_max" in r.stderr and "run.dt_min" in r.stderr, "the error names both keys",
           r.stderr[-400:])
+
+# 4b. The smallest step the floor allows: the ETA (about 10^9 times the wall time so far) prints.
+r = ctx.run(["run", deck, "-o", ctx.path("eta"), "--threads", "1", "--set", "run.dt_min=1e-12",
+             "--set", "run.dt_max=1e-12", "--set", "run.max_steps=3",
+             "--set", "output.progress_every_seconds=1e-6"])
+ctx.expect_rc(r, 0, "dt_max = dt_min = 1e-12, 3 steps")
+etas = [l.split("ETA ")[1].split("  ")[0] for l in r.stderr.splitlines() if "ETA " in l]
+ctx.check(etas and all(not e.startswith("-") for e in etas), f"the ETA is not negative: {etas}")
 
 # 5. Files that are not decks.
 fifo = ctx.path("deck.fifo")
