@@ -205,32 +205,4 @@ void Simulation::global_vote() {
   vote_.particle = comm_.sum(comm_.rank() == r ? vote_.particle : std::int64_t{0});
 }
 
-Simulation::Report Simulation::report() const {
-  Report r;
-  r.now = totals();
-  r.removed = removed_;
-  r.wall_impulse = wall_impulse_;
-  r.min_pair_ratio = min_pair_ratio_;
-  r.min_energy = min_energy_;
-  r.particles = static_cast<std::int64_t>(ps_.n_owned());
-  r.pairs_total = pairs_total_;
-  r.particle_steps = particle_steps_;
-  if (!comm_.is_mpi()) return r;
-  const Totals& g = removed_.removed;
-  std::vector<double> s{g.mass,     g.momentum.x,    g.momentum.y,    g.momentum.z,   g.kinetic,
-                        g.internal, wall_impulse_.x, wall_impulse_.y, wall_impulse_.z};
-  comm_.sum_in_place(s);
-  r.removed.removed = {s[0], {s[1], s[2], s[3]}, s[4], s[5]};
-  r.wall_impulse = {s[6], s[7], s[8]};
-  std::vector<std::int64_t> k{removed_.count, removed_.escaped, r.particles, r.pairs_total,
-                              r.particle_steps};
-  comm_.sum_in_place(k);
-  r.removed.count = k[0], r.removed.escaped = k[1], r.particles = k[2], r.pairs_total = k[3];
-  r.particle_steps = k[4];
-  r.min_pair_ratio = comm_.min(min_pair_ratio_);
-  r.min_energy.resize(materials_.size(), 1e300);
-  comm_.min_in_place(r.min_energy);
-  return r;
-}
-
 }  // namespace csph

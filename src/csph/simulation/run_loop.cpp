@@ -209,7 +209,6 @@ RunStatus Simulation::run(const std::string& out_dir) {
   }
   log(fmt::format("finished: status {}, t = {:.6g} us, {} steps, {:.3g} s wall",
                   status_name(status), t_, step_, wall_run_));
-  report_ = report();  // collective
   write_summary(status, message);
   return status;
 }
@@ -222,7 +221,6 @@ void Simulation::record_interrupt_at_start(const std::string& out_dir, const std
 
 void Simulation::record_failure_at_start(const std::string& out_dir, const std::string& message) {
   if (initial_.mass == 0) initial_ = compute_totals(ps_);  // this rank's part
-  report_ = report();
   open_run_dir(out_dir, false);
   try {
     write_snapshot_now();

@@ -100,17 +100,6 @@ class Simulation {
   void build_remote_halo();  // MPI ghosts of the present owned set
   void global_vote();        // dt: the minimum over ranks, limiter and particle of its rank
   double measured_load();    // this rank's compute seconds since the last call (or count)
-  // Sums and minima over ranks of what summary.json reports (identity when serial).
-  struct Report {
-    Totals now;
-    RemovedLedger removed;
-    Vec3 wall_impulse{};
-    double min_pair_ratio = 1e300;
-    std::vector<double> min_energy;
-    std::int64_t particles = 0, pairs_total = 0, particle_steps = 0;
-  };
-  Report report() const;  // collective
-  Report report_;         // the last report(), read by write_summary
   // health.cpp: run-health figures of summary.json (docs/architecture.md, summary.json).
   void sample_pair_health();     // closest listed pair over the local spacing, at a rebuild
   void sample_energy_health();   // lowest specific energy per material, after a step
