@@ -222,7 +222,7 @@ int run_in_dir(Simulation& sim, const std::string& out, bool fresh, const char*&
     fmt::print(stderr, "{}\n", e.what());
     try {
       if (fresh) clear_run_outputs(out);
-      sim.record_interrupt_at_start(out, e.what());
+      sim.record_interrupt_at_start(out, e.what(), !fresh);
     } catch (const std::exception& w) {
       fmt::print(stderr, "error: {}\n", w.what());
       return 2;

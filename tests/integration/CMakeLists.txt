@@ -45,6 +45,8 @@ csph_integration_test(deck_corpus unit 120)
 csph_integration_test(run_dir unit 600)
 csph_integration_test(kill9 unit 600)
 csph_integration_test(reliability unit 300)
+set_property(TEST integration_reliability APPEND PROPERTY ENVIRONMENT
+             "CSPH_FAULT_SHIM=$<TARGET_FILE:csph_fault_shim>")
 csph_integration_test(mpi_restart mpi 600)
 set_property(TEST integration_mpi_restart APPEND PROPERTY ENVIRONMENT
              "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -12,9 +12,15 @@ and 10; docs/verification.md, Reliability):
 6. Out of memory (an address-space limit below the estimate): exit 2 naming the phase and the
    estimate, not "std::bad_alloc".
 7. Outputs larger than the free space (E141): a warning with the estimate before the run.
+8. SIGTERM during a restart's setup (raised by the fault shim in a read of the checkpoint, so it
+   arrives at a known point): exit 3, "interrupted" in summary.json and log.txt, no step and no
+   checkpoint, the run directory otherwise unchanged, and the same restart then gives the
+   uninterrupted restart's probes.csv and final snapshot.
+9. SIGTERM during the lighting-time solve of a programmed burn: exit 3, "interrupted" naming it.
 """
 import os
 import resource
+import shutil
 import signal
 import subprocess
 import sys
@@ -119,5 +125,89 @@ r = ctx.run(["run", deck, "-o", ctx.path("space"), "--threads", "1", "--set",
 ctx.expect_rc(r, 0, "a run whose schedule exceeds the disk (stopped after one step)")
 ctx.check("warning: the run's snapshots and checkpoints need about" in r.stderr,
           "the run warns with the estimate of its outputs", r.stderr[-600:])
+
+# 8. SIGTERM in the restart setup: the shim raises it in the first read of the checkpoint (the
+# deck read in main) or a later one (reading the particles).
+it.need_h5py()
+shim = os.environ.get("CSPH_FAULT_SHIM", "")
+R = ctx.path("rs")
+r = ctx.run(["run", deck, "-o", R, "--threads", "1"])
+ctx.expect_rc(r, 0, "the run to restart")
+ck = it.files(R, "checkpoints")
+if not shim or not os.path.exists(shim):
+    print("skipped: SIGTERM in the restart setup (CSPH_FAULT_SHIM is not built)")
+elif ctx.check(len(ck) >= 2, f"checkpoints to restart from: {ck}"):
+    ref = ctx.path("rs_ref")
+    shutil.copytree(R, ref)
+    name = ck[0]
+
+    def snapshot_of(d):
+        out = {}
+        for root, _, fs in os.walk(d):
+            for f in fs:
+                if f not in ("log.txt", "summary.json", ".csph.lock"):
+                    with open(os.path.join(root, f), "rb") as fh:
+                        out[os.path.relpath(os.path.join(root, f), d)] = fh.read()
+        return out
+
+    for skip in ("0", "12"):
+        before = snapshot_of(R)
+        with open(os.path.join(R, "log.txt")) as f:
+            log_before = f.read()
+        env = dict(os.environ, LD_PRELOAD=shim, CSPH_SIGNAL_READ_PATH="checkpoints/ckpt_",
+                   CSPH_SIGNAL_READ_SKIP=skip)
+        t0 = time.time()
+        r = subprocess.run([ctx.csph, "restart", os.path.join(R, "checkpoints", name),
+                            "--threads", "1"], capture_output=True, text=True, env=env,
+                           timeout=60, cwd=ctx.work)
+        what = f"SIGTERM in the restart setup (read {skip})"
+        ctx.check(r.returncode == 3, f"{what}: exit 3 (got {r.returncode}, "
+                  f"{time.time() - t0:.2f} s)", r.stderr[-800:])
+        s = it.summary(R)
+        msg = s.get("message", "")
+        ctx.check(s["status"] == "interrupted" and "signal 15" in msg and
+                  "restart setup" in msg, f"{what}: summary.json interrupted", msg)
+        with open(os.path.join(R, "log.txt")) as f:
+            log_after = f.read()
+        ctx.check(log_after.startswith(log_before) and "restart setup" in log_after[len(
+            log_before):], f"{what}: log.txt kept and the interrupt appended")
+        after = snapshot_of(R)
+        changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+        ctx.check(not changed, f"{what}: no other file written or changed", f"{changed}")
+    # The same restart, now without a signal, against a restart never interrupted.
+    for d in (R, ref):
+        r = ctx.run(["restart", os.path.join(d, "checkpoints", name), "--threads", "1"])
+        ctx.expect_rc(r, 0, f"restart of {os.path.basename(d)}")
+    with open(os.path.join(R, "probes.csv"), "rb") as a, open(os.path.join(ref, "probes.csv"),
+                                                              "rb") as b:
+        ctx.check(a.read() == b.read(), "probes.csv equal to the uninterrupted restart's")
+    snaps = it.files(R, "snapshots")
+    ctx.check(snaps == it.files(ref, "snapshots") and snaps, "the same snapshots written")
+    if snaps:
+        diffs = it.h5_datasets_equal(os.path.join(R, "snapshots", snaps[-1]),
+                                     os.path.join(ref, "snapshots", snaps[-1]))
+        ctx.check(not diffs, "final snapshot bitwise equal to the uninterrupted restart's",
+                  f"{diffs}")
+
+# 9. SIGTERM before the lighting-time solve ends (shell_tiny with a programmed burn, the HE at
+# 1.5 mm: 92 608 explosive particles; the setup up to the end of the solve takes more than 2.5 s
+# on a loaded 2-core machine, the solve itself 0.2 s). The solve checks the flag at its start and
+# every 65 536 heap pops, so the run stops there and names it.
+L = ctx.path("lighting")
+p = popen(["run", ctx.deck("shell_tiny.toml"), "-o", L, "--threads", "1",
+           "--set", 'materials.he.burn="programmed"', "--set", "bodies.1.spacing=1.5",
+           "--set", "run.max_steps=1"])
+time.sleep(0.5)  # after the guard (installed at once), well before the solve ends
+p.send_signal(signal.SIGTERM)
+err = p.communicate(timeout=120)[1]
+ctx.check(p.returncode == 3, f"SIGTERM before the lighting solve ends: exit 3 (got {p.returncode})",
+          err[-800:])
+if os.path.exists(os.path.join(L, "summary.json")):
+    s = it.summary(L)
+    ctx.check(s["status"] == "interrupted" and "lighting-time solve" in s.get("message", ""),
+              "summary.json: interrupted during the lighting-time solve", s.get("message", ""))
+    ctx.check(s["steps"] == 0, "no step taken")
+else:
+    ctx.fail("SIGTERM in the lighting solve: summary.json written")
 
 sys.exit(it.finish(ctx))

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "csph/core/interrupt.hpp"
 #include "csph/io/checkpoint.hpp"
 #include "csph/io/hdf5_file.hpp"
 #include "csph/io/snapshot.hpp"
@@ -231,7 +233,15 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
   // Under MPI each rank reads a slab of the rows: its own when the writer had as many ranks, else
   // an even split that the decomposition migrates to the owners.
   const par::Comm& comm = par::Comm::world();
+  // A signal stops the setup between its phases (exit 3, the run directory untouched but for
+  // log.txt and summary.json); decided together, so that no rank waits in a collective.
+  auto stop_if_interrupted = [&](const char* where) {
+    if (const auto sig = comm.max(std::int64_t{interrupt_signal()}); sig != 0)
+      throw Interrupted(static_cast<int>(sig), where);
+  };
+  stop_if_interrupted("the restart setup (reading the deck)");
   LoadedCheckpoint ck = read_checkpoint(path, ps_, comm);
+  stop_if_interrupted("the restart setup (reading the checkpoint)");
   // Every rank checks its own rows; a refusal on one is the refusal of all.
   std::string bad;
   try {
@@ -242,6 +252,7 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
     bad = e.what();
   }
   if (const std::string first = comm.agree_failure(bad); !first.empty()) throw InputError(first);
+  stop_if_interrupted("the restart setup (validating the checkpoint)");
   for (int k : ck.defaulted) {
     const std::string_view name = kFieldTable[k].name;
     // Without lighting times a programmed burn would never burn: no default for it.
@@ -341,6 +352,7 @@ void Simulation::initialize_from_checkpoint(const std::string& path) {
     if (force_rebuild_) find_ranges();  // valid for the steps before that rebuild (removal)
   }
   last_checkpoint_ = path;  // named by a failure before this run writes its own
+  stop_if_interrupted("the restart setup (rebuilding the neighbour list)");
 }
 
 double Simulation::next_output_time() const {

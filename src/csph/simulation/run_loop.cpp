@@ -214,8 +214,16 @@ RunStatus Simulation::run(const std::string& out_dir) {
   return status;
 }
 
-void Simulation::record_interrupt_at_start(const std::string& out_dir, const std::string& message) {
-  open_run_dir(out_dir, step_ > 0 || t_ > 0);
+void Simulation::record_interrupt_at_start(const std::string& out_dir, const std::string& message,
+                                           bool restart) {
+  if (restart) {
+    // The directory stays as the checkpoint's run left it (probes.csv, snapshots.xdmf,
+    // used_deck.toml), so that the same restart can be run again: log.txt is only appended to.
+    out_dir_ = out_dir;
+    if (comm_.root()) log_.open(fs::path(out_dir) / "log.txt", std::ios::app);
+  } else {
+    open_run_dir(out_dir, false);
+  }
   log(message + " (before the first step: no checkpoint written)");
   write_summary(RunStatus::interrupted, message);
 }

@@ -43,8 +43,10 @@ class Simulation {
   // directory with log.txt, used_deck.toml and a summary.json of status "failed", and an
   // initial snapshot so the offending state can be looked at.
   void record_failure_at_start(const std::string& out_dir, const std::string& message);
-  // A signal during the setup: log.txt and a summary.json of status "interrupted".
-  void record_interrupt_at_start(const std::string& out_dir, const std::string& message);
+  // A signal during the setup: log.txt and a summary.json of status "interrupted". A restart's
+  // directory is otherwise left as it was (log.txt appended to).
+  void record_interrupt_at_start(const std::string& out_dir, const std::string& message,
+                                 bool restart);
 
   void step();  // one time step of length dt() (set_dt() shortens it to land on an output time)
   double dt() const { return dt_; }
