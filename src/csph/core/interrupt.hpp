@@ -1,7 +1,8 @@
 #pragma once
 // SIGINT, SIGTERM and SIGHUP ask the run to stop (design.md section 4: exit status 3). The
 // handler only records the signal; the step loop checks it after every step (and writes a
-// checkpoint), the long setup loops (packing relaxation, lighting solve) throw Interrupted.
+// checkpoint), the long setup loops (packing relaxation, lighting solve) and the phases of a
+// restart's setup throw Interrupted.
 #include <csignal>
 #include <stdexcept>
 #include <string>
