@@ -106,18 +106,27 @@ for path in ("/dev/zero", fifo):
     ctx.check(time.time() - t0 < 5, f"csph check {path}: at once ({time.time() - t0:.2f} s)")
 
 
+# A sanitizer build (scripts/test.sh runs these tests with it too) reserves terabytes of address
+# space for its shadow memory and refuses a preloaded library: parts 6 and 8 need neither.
+SANITIZED = "libasan" in subprocess.run(["ldd", ctx.csph], capture_output=True, text=True).stdout
+
+
 # 6. Out of memory: 9e5 particles (about 0.6 GiB) under a 400 MiB address space.
 def limit():
     resource.setrlimit(resource.RLIMIT_AS, (400 << 20, 400 << 20))
 
 
-r = subprocess.run([ctx.csph, "run", deck, "-o", ctx.path("oom"), "--threads", "1", "--set",
-                    "bodies.0.spacing=0.002", "--set", "run.max_steps=2"], capture_output=True,
-                   text=True, preexec_fn=limit, timeout=300, cwd=ctx.work)
-ctx.expect_rc(r, 2, "out of memory")
-ctx.check("out of memory while setting up" in r.stderr and "GiB" in r.stderr and
-          "bad_alloc" not in r.stderr, "the message names the phase and the estimate",
-          r.stderr[-600:])
+if SANITIZED:
+    print("skipped: out of memory under an address-space limit (sanitizer build)")
+else:
+    r = subprocess.run([ctx.csph, "run", deck, "-o", ctx.path("oom"), "--threads", "1", "--set",
+                        "bodies.0.spacing=0.002", "--set", "run.max_steps=2"],
+                       capture_output=True, text=True, preexec_fn=limit, timeout=300,
+                       cwd=ctx.work)
+    ctx.expect_rc(r, 2, "out of memory")
+    ctx.check("out of memory while setting up" in r.stderr and "GiB" in r.stderr and
+              "bad_alloc" not in r.stderr, "the message names the phase and the estimate",
+              r.stderr[-600:])
 
 # 7. The free-space warning: 10^7 snapshots of ~1000 particles.
 r = ctx.run(["run", deck, "-o", ctx.path("space"), "--threads", "1", "--set",
@@ -134,8 +143,8 @@ R = ctx.path("rs")
 r = ctx.run(["run", deck, "-o", R, "--threads", "1"])
 ctx.expect_rc(r, 0, "the run to restart")
 ck = it.files(R, "checkpoints")
-if not shim or not os.path.exists(shim):
-    print("skipped: SIGTERM in the restart setup (CSPH_FAULT_SHIM is not built)")
+if not shim or not os.path.exists(shim) or SANITIZED:
+    print("skipped: SIGTERM in the restart setup (no CSPH_FAULT_SHIM, or a sanitizer build)")
 elif ctx.check(len(ck) >= 2, f"checkpoints to restart from: {ck}"):
     ref = ctx.path("rs_ref")
     shutil.copytree(R, ref)
