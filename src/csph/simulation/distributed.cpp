@@ -50,37 +50,40 @@ std::int64_t Simulation::particles_global() const {
   return std::accumulate(rank_particles_.begin(), rank_particles_.end(), std::int64_t{0});
 }
 
-void Simulation::distribute() {
-  const std::size_t n = ps_.n_owned();
-  const auto x = ps_[F::position];
-  const auto h = ps_[F::smoothing_length];
-  double hmax = 0;
-  for (std::size_t i = 0; i < n; ++i) hmax = std::max(hmax, h[i]);
-  const double rs = 2.0 * (1.0 + cfg_.run.neighbor_skin) * hmax;
+// The start-up decomposition of `all` (every particle's position, the same on every rank: the
+// same partition without communication) and each rank's count; a rank left with none is an
+// input error on every rank.
+std::vector<std::int64_t> Simulation::decompose(std::span<const Vec3> all, double h_max,
+                                                const char* retry) {
   decomp_ = par::make_decomposition(cfg_.parallel, comm_.size());
-  // The same data on every rank: the same partition, without communication.
-  decomp_->initialize(x.subspan(0, n), rs);
+  decomp_->initialize(all, 2.0 * (1.0 + cfg_.run.neighbor_skin) * h_max);
   std::vector<std::int64_t> count(static_cast<std::size_t>(comm_.size()), 0);
-  std::vector<std::uint8_t> keep(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int r = decomp_->owner(x[i]);
-    ++count[static_cast<std::size_t>(r)];
-    keep[i] = r == comm_.rank() ? 1 : 0;
-  }
+  for (const Vec3& p : all) ++count[static_cast<std::size_t>(decomp_->owner(p))];
   for (std::size_t r = 0; r < count.size(); ++r)
     if (count[r] == 0)
       throw InputError(fmt::format(
           "{}: [parallel]: rank {} of {} would own no particles ({} particles, decomposition "
-          "'{}'): run with fewer ranks",
-          cfg_.deck_path, r, comm_.size(), n, decomp_->name()));
+          "'{}'): {} with fewer ranks",
+          cfg_.deck_path, r, comm_.size(), all.size(), decomp_->name(), retry));
+  load_mark_ = 0;
+  return count;
+}
+
+void Simulation::distribute() {
+  const std::size_t n = ps_.n_owned();
+  const auto x = ps_[F::position];
+  const auto h = ps_[F::smoothing_length];
+  const double h_max = n ? *std::max_element(h.begin(), h.begin() + static_cast<long>(n)) : 0.0;
+  rank_particles_ = decompose(x.subspan(0, n), h_max, "run");
+  std::vector<std::uint8_t> keep(n, 0);
+  for (std::size_t i = 0; i < n; ++i) keep[i] = decomp_->owner(x[i]) == comm_.rank() ? 1 : 0;
   ps_.compact_owned(keep);
-  rank_particles_ = count;
   pending_log_.push_back(fmt::format(
       "parallel: {} ranks, decomposition {}, {} prebalancing iterations; owned particles per "
       "rank at start: {}",
       comm_.size(), decomp_->name(),
-      decomp_->name() == "vd3" ? cfg_.parallel.prebalance_iterations : 0, fmt::join(count, " ")));
-  load_mark_ = 0;
+      decomp_->name() == "vd3" ? cfg_.parallel.prebalance_iterations : 0,
+      fmt::join(rank_particles_, " ")));
 }
 
 // A restart under MPI: each rank holds a slab of the checkpoint's rows (E131). The start-up
@@ -91,30 +94,19 @@ void Simulation::distribute_restart() {
   const auto x = ps_[F::position];
   const auto h = ps_[F::smoothing_length];
   std::vector<double> mine(3 * n);
-  double hmax = 0;
+  double h_max = 0;
   for (std::size_t i = 0; i < n; ++i) {
     mine[3 * i] = x[i].x, mine[3 * i + 1] = x[i].y, mine[3 * i + 2] = x[i].z;
-    hmax = std::max(hmax, h[i]);
+    h_max = std::max(h_max, h[i]);
   }
   const std::vector<double> all = comm_.allgatherv(mine);
   std::vector<Vec3> xa(all.size() / 3);
   for (std::size_t i = 0; i < xa.size(); ++i) xa[i] = {all[3 * i], all[3 * i + 1], all[3 * i + 2]};
-  const double rs = 2.0 * (1.0 + cfg_.run.neighbor_skin) * comm_.max(hmax);
-  decomp_ = par::make_decomposition(cfg_.parallel, comm_.size());
-  decomp_->initialize(xa, rs);
-  std::vector<std::int64_t> count(static_cast<std::size_t>(comm_.size()), 0);
-  for (const Vec3& p : xa) ++count[static_cast<std::size_t>(decomp_->owner(p))];
-  for (std::size_t r = 0; r < count.size(); ++r)
-    if (count[r] == 0)
-      throw InputError(fmt::format(
-          "[parallel]: rank {} of {} would own no particles of the checkpoint ({} particles, "
-          "decomposition '{}'): restart with fewer ranks",
-          r, comm_.size(), xa.size(), decomp_->name()));
+  decompose(xa, comm_.max(h_max), "restart");
   std::vector<int> dest(n);
   for (std::size_t i = 0; i < n; ++i) dest[i] = decomp_->owner(x[i]);
   par::migrate(comm_, ps_, dest);
   rank_particles_ = comm_.allgather(static_cast<std::int64_t>(ps_.n_owned()));
-  load_mark_ = 0;
 }
 
 // This rank's compute seconds since the last call: the phases of the step that scale with its

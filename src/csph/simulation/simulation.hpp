@@ -94,6 +94,8 @@ class Simulation {
   // distributed.cpp. Runs f; under MPI every rank then learns the first rank's RuntimeFailure (or
   // other exception) and all throw it, so that no rank waits in a collective for a failed one.
   void agreed(const std::function<void()>& f);
+  // The start-up partition of all positions and the per-rank counts.
+  std::vector<std::int64_t> decompose(std::span<const Vec3> all, double h_max, const char* retry);
   void distribute_restart();   // restart under MPI: the read slabs to their owners
   void distribute();           // start-up: partition the full model, keep the owned particles
   void balance_and_migrate();  // at a rebuild: rebalance, send particles to their owners
