@@ -23,8 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "verification"))
 import snap  # noqa: E402
 import verify  # noqa: E402,F401
-from cases_explosive import cj_state  # noqa: E402
-from verify import crossing, layer_means  # noqa: E402
+from cases_explosive import cj_state, front_history, pressure_behind  # noqa: E402
 
 
 def run(csph, out, dx, sets):
@@ -44,28 +43,14 @@ def run(csph, out, dx, sets):
         for s in sets:
             cmd += ["--set", s]
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    k = 16
-    ts, xf, last = [], [], None
-    for path in snap.snapshots(rdir):
-        s = snap.load(path)
-        if s["time"] <= 0:
-            continue
-        x = s["position"][:, 0]
-        xc, lc = layer_means(x, s["reaction_progress"], k)
-        _, pc = layer_means(x, s["pressure"], k)
-        ts.append(s["time"])
-        xf.append(crossing(xc, lc, 0.5))
-        last = (xc, pc, lc)
-    ts, xf = np.array(ts), np.array(xf)
+    ts, xf, prof = front_history(rdir, 16)
     late = ts >= 0.4 * t_end
     D = float(np.polyfit(ts[late], xf[late], 1)[0])
-    xc, pc, lc = last
-    x_front = crossing(xc, lc, 0.5)
-    win = (xc > x_front - max(1.5, 6 * dx)) & (xc < x_front - max(0.4, 2 * dx))
-    a, b = np.polyfit(xc[win], pc[win], 1)
+    _, xc, pc, lc = prof[-1]
+    P = pressure_behind(xc, pc, lc, max(1.5, 6 * dx), max(0.4, 2 * dx))
     summ = snap.summary(rdir)
     return dict(dx=dx, L=L, particles=summ.get("particles_initial"), steps=summ.get("steps"),
-                D=D, D_err=D / cj["d"] - 1, P=float(a * x_front + b), P_err=float(a * x_front + b) / cj["p"] - 1,
+                D=D, D_err=D / cj["d"] - 1, P=P, P_err=P / cj["p"] - 1,
                 p_peak=float(pc.max()), energy=summ["conservation"]["energy_relative_error"])
 
 

@@ -32,6 +32,32 @@ SOLID = dict(A=6969.0, B=-172.7, R1=7.8, R2=3.9, w=0.8578, cv=1.360e-3)
 D_TABLE, P_TABLE = 8.78, 36.78   # Table II
 
 
+def front_history(rdir, k):
+    """The planar front of every snapshot after t = 0: times, the lambda = 0.5 crossing of the
+    layer means (k particles per layer) and the profiles (t, x, p, lambda)."""
+    ts, xf, prof = [], [], []
+    for path in snap.snapshots(rdir):
+        s = snap.load(path)
+        if s["time"] <= 0:
+            continue
+        x = s["position"][:, 0]
+        xc, lc = layer_means(x, s["reaction_progress"], k)
+        _, pc = layer_means(x, s["pressure"], k)
+        ts.append(s["time"])
+        xf.append(crossing(xc, lc, 0.5))
+        prof.append((s["time"], xc, pc, lc))
+    return np.array(ts), np.array(xf), prof
+
+
+def pressure_behind(xc, pc, lc, lo, hi):
+    """The Taylor-wave pressure behind the front: a line through the layer-mean p over
+    [x_f - lo, x_f - hi], extrapolated to the front x_f (lambda = 0.5)."""
+    x_front = crossing(xc, lc, 0.5)
+    win = (xc > x_front - lo) & (xc < x_front - hi)
+    a, b = np.polyfit(xc[win], pc[win], 1)
+    return float(a * x_front + b)
+
+
 def jwl_F(k, x):
     return (k["A"] * (x / k["w"] - 1 / k["R1"]) * np.exp(-k["R1"] * x)
             + k["B"] * (x / k["w"] - 1 / k["R2"]) * np.exp(-k["R2"] * x))
@@ -154,18 +180,7 @@ def planar(rep, csph, out, threads, name, sets, dx=None):
     w = d["bodies"][0]["shape"]["box"]["hi"][1]
     k = int(round((w / dx) ** 2))
     t_end = d["run"]["t_end"]
-    ts, xf, prof = [], [], []
-    for path in snap.snapshots(rdir):
-        s = snap.load(path)
-        if s["time"] <= 0:
-            continue
-        x = s["position"][:, 0]
-        xc, lc = layer_means(x, s["reaction_progress"], k)
-        _, pc = layer_means(x, s["pressure"], k)
-        ts.append(s["time"])
-        xf.append(crossing(xc, lc, 0.5))
-        prof.append((s["time"], xc, pc, lc))
-    ts, xf = np.array(ts), np.array(xf)
+    ts, xf, prof = front_history(rdir, k)
     late = ts >= 0.4 * t_end
     D = np.polyfit(ts[late], xf[late], 1)[0]
     rep.rel(f"{name}: steady front speed (lambda = 0.5, t >= 0.4 t_end)", D, cj["d"], 0.01)
@@ -174,10 +189,7 @@ def planar(rep, csph, out, threads, name, sets, dx=None):
     # profile behind the front, fitted by a line over [x_f - 1.5, x_f - 0.4] mm and extrapolated to
     # the front x_f (lambda = 0.5).
     t, xc, pc, lc = prof[-1]
-    x_front = crossing(xc, lc, 0.5)
-    win = (xc > x_front - 1.5) & (xc < x_front - 0.4)
-    a, b = np.polyfit(xc[win], pc[win], 1)
-    p_behind = a * x_front + b
+    p_behind = pressure_behind(xc, pc, lc, 1.5, 0.4)
     rep.rel(f"{name} t = {t:g}: p behind the reaction zone (Taylor wave extrapolated to the front)",
             p_behind, cj["p"], 0.05)
     rep.info(f"{name} t = {t:g}: peak layer-mean p (spike, unresolved)", pc.max(), vn["p"], "von Neumann")
