@@ -12,10 +12,16 @@ namespace {
 bool g_initialised_here = false;
 Comm g_world;
 
-void check(int rc, const char* what) {
+}  // namespace
+
+void check_mpi(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI call failed: ") + what);
 }
 
+namespace {
+void check(int rc, const char* what) {
+  check_mpi(rc, what);
+}
 }  // namespace
 
 Comm::Comm(MPI_Comm c) : comm_(c) {

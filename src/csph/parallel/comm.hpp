@@ -13,6 +13,10 @@
 
 namespace csph::par {
 
+// Throws std::runtime_error naming `what` unless rc is MPI_SUCCESS (communicators use
+// MPI_ERRORS_RETURN, so MPI errors come back as codes).
+void check_mpi(int rc, const char* what);
+
 class Comm {
  public:
   // Serial group of one process.

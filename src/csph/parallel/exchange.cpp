@@ -9,14 +9,10 @@
 namespace csph::par {
 namespace {
 
-void check(int rc, const char* what) {
-  if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI call failed: ") + what);
-}
-
 std::vector<std::int64_t> alltoall(const Comm& c, const std::vector<std::int64_t>& send) {
   std::vector<std::int64_t> recv(send.size(), 0);
-  check(MPI_Alltoall(send.data(), 1, MPI_INT64_T, recv.data(), 1, MPI_INT64_T, c.raw()),
-        "MPI_Alltoall");
+  check_mpi(MPI_Alltoall(send.data(), 1, MPI_INT64_T, recv.data(), 1, MPI_INT64_T, c.raw()),
+            "MPI_Alltoall");
   return recv;
 }
 
@@ -27,18 +23,19 @@ void exchange_bytes(const Comm& c, const std::vector<std::vector<std::byte>>& se
   for (std::size_t r = 0; r < recv.size(); ++r)
     if (!recv[r].empty()) {
       req.emplace_back();
-      check(MPI_Irecv(recv[r].data(), static_cast<int>(recv[r].size()), MPI_BYTE,
-                      static_cast<int>(r), tag, c.raw(), &req.back()),
-            "MPI_Irecv");
+      check_mpi(MPI_Irecv(recv[r].data(), static_cast<int>(recv[r].size()), MPI_BYTE,
+                          static_cast<int>(r), tag, c.raw(), &req.back()),
+                "MPI_Irecv");
     }
   for (std::size_t r = 0; r < send.size(); ++r)
     if (!send[r].empty()) {
       req.emplace_back();
-      check(MPI_Isend(send[r].data(), static_cast<int>(send[r].size()), MPI_BYTE,
-                      static_cast<int>(r), tag, c.raw(), &req.back()),
-            "MPI_Isend");
+      check_mpi(MPI_Isend(send[r].data(), static_cast<int>(send[r].size()), MPI_BYTE,
+                          static_cast<int>(r), tag, c.raw(), &req.back()),
+                "MPI_Isend");
     }
-  check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+  check_mpi(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE),
+            "MPI_Waitall");
 }
 
 std::size_t row_bytes(const ParticleStore& ps, std::span<const int> fields) {
@@ -156,17 +153,20 @@ void RemoteHalo::exchange(const Comm& c, ParticleStore& ps, std::span<const int>
   if (!c.is_mpi()) return;
   const auto p = static_cast<std::size_t>(c.size());
   const std::size_t rb = row_bytes(ps, fields);
-  std::vector<std::vector<std::byte>> send(p), recv(p);
+  // The buffers live with the plan: this runs at every halo point of every step.
+  // Only this plan's peers may hold bytes (exchange_bytes sends every non-empty buffer).
+  send_.resize(p), recv_.resize(p);
+  for (std::size_t r = 0; r < p; ++r) send_[r].clear(), recv_[r].clear();
   for (const Peer& q : p_) {
     const auto r = static_cast<std::size_t>(q.rank);
-    if (!q.source.empty()) ps.pack_rows(fields, q.source, transforms_, q.tindex, send[r]);
-    recv[r].resize(q.recv * rb);
+    if (!q.source.empty()) ps.pack_rows(fields, q.source, transforms_, q.tindex, send_[r]);
+    recv_[r].resize(q.recv * rb);
   }
-  exchange_bytes(c, send, recv, 12);
+  exchange_bytes(c, send_, recv_, 12);
   for (const Peer& q : p_)
     if (q.recv > 0)
       ps.unpack_rows(fields, first + q.recv_at, q.recv,
-                     recv[static_cast<std::size_t>(q.rank)].data());
+                     recv_[static_cast<std::size_t>(q.rank)].data());
 }
 
 }  // namespace csph::par

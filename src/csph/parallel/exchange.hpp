@@ -53,6 +53,7 @@ class RemoteHalo {
   std::vector<GhostTransform> transforms_;  // [0] identity, then the local plan's
   std::vector<int> peers_;
   std::size_t n_recv_ = 0, n_send_ = 0;
+  mutable std::vector<std::vector<std::byte>> send_, recv_;  // exchange() buffers, reused
 };
 
 }  // namespace csph::par
