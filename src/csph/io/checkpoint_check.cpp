@@ -85,11 +85,9 @@ void check_state(const std::string& path, const LoadedCheckpoint& ck, double t_e
          fmt::format("{} differs from the root attribute step {}", it->second, ck.meta.step));
   for (const auto& [k, v] : ck.state.scalars)
     if (!std::isfinite(v)) fail("/state/scalars/" + k, fmt::format("{} is not finite", v));
-  // Every integer of the state is a count or an index; probes_csv_bytes is -1 where the run
-  // wrote no probes.csv.
+  // Every integer of the state is a count or an index.
   for (const auto& [k, v] : ck.state.integers)
-    if (v < (k == "probes_csv_bytes" ? -1 : 0))
-      fail("/state/integers/" + k, fmt::format("{} is out of range", v));
+    if (v < 0) fail("/state/integers/" + k, fmt::format("{} is negative", v));
   if (const auto it = ck.state.scalars.find("dt");
       it != ck.state.scalars.end() && !(it->second > 0))
     fail("/state/scalars/dt", fmt::format("{} is not > 0", it->second));

@@ -215,8 +215,10 @@ void Simulation::write_checkpoint_file(const std::string& path) {
                  {"removed_count", removed.count},
                  {"removed_escaped", removed.escaped},
                  {"pairs_total", comm.sum(pairs_total_)},
-                 {"threads", omp_get_max_threads()},
-                 {"probes_csv_bytes", probes_csv_bytes_now(comm)}};
+                 {"threads", omp_get_max_threads()}};
+  // The length probes.csv is cut to on restart; none where the run writes no probes.csv.
+  if (const std::int64_t b = probes_csv_bytes_now(comm); b >= 0)
+    st.integers["probes_csv_bytes"] = b;
   if (comm.is_mpi()) st.integers["ranks"] = comm.size();
   // Replicated state, the same on every rank (probes and detonators are chosen over all ranks,
   // the vote's limiter broadcast); the file takes rank 0's.
