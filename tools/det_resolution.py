@@ -9,6 +9,8 @@ Per spacing dx: bar length L = max(16, 64 dx) mm, a periodic cross-section of 4 
 support stays inside one period), t_end = 0.9 L / D_CJ, ten snapshots. D is the slope of the
 lambda = 0.5 front over t >= 0.4 t_end (as in he_planar); P behind the zone is the Taylor-wave
 profile fitted over [x_f - max(1.5, 6 dx), x_f - max(0.4, 2 dx)] and extrapolated to the front.
+rho/rho_layer is the products' continuity density over their layer density (cases_explosive.density_ratio)
+from a quarter of the front's distance to 4 spacings behind the front.
 Results go to OUT/results.json; runs that are there are not repeated.
 """
 import argparse
@@ -22,7 +24,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "verification"))
 import snap  # noqa: E402
 from verify import DECKS, Report, run_csph  # noqa: E402
-from cases_explosive import cj_state, front_history, pressure_behind  # noqa: E402
+from cases_explosive import cj_state, density_ratio, front_history, pressure_behind  # noqa: E402
 
 
 def run(csph, out, dx, sets):
@@ -45,6 +47,7 @@ def run(csph, out, dx, sets):
     summ = snap.summary(rdir)
     return dict(dx=dx, L=L, particles=summ.get("particles_initial"), steps=summ.get("steps"),
                 D=D, D_err=D / cj["d"] - 1, P=P, P_err=P / cj["p"] - 1,
+                rho_ratio=density_ratio(snap.last(rdir), 16, w * w, 0.25 * xf[-1], xf[-1] - 4 * dx),
                 p_peak=float(pc.max()), energy=summ["conservation"]["energy_relative_error"])
 
 
@@ -65,7 +68,8 @@ def main():
         r = run(os.path.abspath(a.csph), a.out, dx, a.set)
         res.append(r)
         print(f"dx {dx:5g} mm: D {r['D']:.4f} km/s ({100 * r['D_err']:+.2f} %), P behind {r['P']:.2f} GPa "
-              f"({100 * r['P_err']:+.1f} %), peak {r['p_peak']:.1f}, {r['particles']} particles, {r['steps']} steps",
+              f"({100 * r['P_err']:+.1f} %), peak {r['p_peak']:.1f}, rho/rho_layer {r['rho_ratio']:.3f}, "
+              f"{r['particles']} particles, {r['steps']} steps",
               flush=True)
     json.dump(res, open(os.path.join(a.out, "results.json"), "w"), indent=1)
     if a.plot:

@@ -35,7 +35,7 @@ for _k, (_l, _s) in CANDIDATES.items():
 
 CASES = ["sod", "noh", "sedov", "flyer", "elastic_wave", "elastic_plastic", "plate_oscillation",
          "plate_impact_b4c", "he_planar", "he_planar_programmed", "he_shock_initiation",
-         "he_curved_programmed", "isotropy", "he_spherical", "shell"]
+         "he_curved_programmed", "isotropy", "he_spherical", "shell", "he_inert_shock"]
 
 # The criterion shown in a cell (substring of its name), where the case has several.
 HEADLINE = {
@@ -44,7 +44,7 @@ HEADLINE = {
     "elastic_plastic": "precursor sigma_x", "plate_oscillation": "period",
     "plate_impact_b4c": "rms", "he_planar": "D", "he_planar_programmed": "D",
     "he_spherical": "front speed", "he_curved_programmed": "arrival", "isotropy": "relaxed",
-    "shell": "arrival",
+    "shell": "arrival", "he_inert_shock": "v = 2 km/s: p",
 }
 
 

@@ -47,7 +47,7 @@ TEST(ExplosiveEos, LibrarySetIsTableII) {
 }
 
 TEST(ExplosiveEos, LambdaZeroAndOneAreExactlyTheSinglePhases) {
-  const Material m = pbx();
+  const Material m = pbx({{"riemann_c_thermo", 0.0}});  // Eq. 14 alone
   const explosive::Pbx9404 set;
   const auto solid = set.solid_phase(), gas = set.gas_phase();
   std::vector<std::array<double, 3>> st;
@@ -72,7 +72,7 @@ TEST(ExplosiveEos, LambdaZeroAndOneAreExactlyTheSinglePhases) {
 }
 
 TEST(ExplosiveEos, MixtureIsTheEquilibriumWithWarmStartAndEq14) {
-  const Material m = pbx();
+  const Material m = pbx({{"riemann_c_thermo", 0.0}});  // Eq. 14 alone
   const explosive::Pbx9404 set;
   const auto model = set.two_phase();
   std::vector<std::array<double, 3>> st;
@@ -96,15 +96,33 @@ TEST(ExplosiveEos, MixtureIsTheEquilibriumWithWarmStartAndEq14) {
   m.update(ps, 0, ps.n_owned());
   for (std::size_t i = 0; i < st.size(); ++i)
     EXPECT_NEAR(ps[F::pressure][i], p1[i], 1e-11 * std::abs(p1[i]) + 1e-12);
-  // With riemann_c_thermo = 1 the sound speed is at least the isentropic mixture c.
-  const Material mt = pbx({{"riemann_c_thermo", 1.0}});
+  // The default (riemann_c_thermo = 1, E72): the larger of Eq. 14 and the isentropic mixture c.
+  const Material mt = pbx();
   ParticleStore pt = store_for(mt, st);
   mt.update(pt, 0, pt.n_owned());
   for (std::size_t i = 0; i < st.size(); ++i) {
     const auto eq = explosive::solve_equilibrium(model, st[i][0], 1.0 / st[i][1], st[i][2]);
-    EXPECT_GE(pt[F::sound_speed][i], eq.c() * (1 - 1e-12));
-    EXPECT_GE(pt[F::sound_speed][i], ps[F::sound_speed][i]);
+    EXPECT_NEAR(pt[F::sound_speed][i], std::max(ps[F::sound_speed][i], eq.c()),
+                1e-9 * ps[F::sound_speed][i])
+        << i;
+    EXPECT_EQ(pt[F::hugoniot_slope][i], ps[F::hugoniot_slope][i]);
   }
+}
+
+TEST(ExplosiveEos, DefaultSoundSpeedOfShockedSolidIsThermodynamic) {
+  // Unreacted explosive at rest behind a 1 km/s shock (the unreacted Hugoniot of Table II: rho
+  // 2.347, e = up^2/2 = 0.5 MJ/kg): its isentropic sound speed is far above the paper's c_s of
+  // the uncompressed solid, and the default Riemann sound speed follows it (E72). At rho0, e = 0
+  // the two agree to 0.4 % (c0 = 2.310 from Eq. 16 against c_s = 2.319), so Eq. 14 is kept.
+  const explosive::Pbx9404 set;
+  const auto solid = set.solid_phase();
+  ParticleStore ps = store_for(pbx(), {{0.0, 2.347, 0.5}, {0.0, 1.842, 0.0}});
+  pbx().update(ps, 0, ps.n_owned());
+  const double c_shocked =
+      std::sqrt(solid.sound_speed2(1.0 / 2.347, solid.temperature(1.0 / 2.347, 0.5)));
+  EXPECT_GT(c_shocked, 1.5 * 2.319);
+  EXPECT_NEAR(ps[F::sound_speed][0], c_shocked, 1e-9 * c_shocked);
+  EXPECT_NEAR(ps[F::sound_speed][1], 2.319, 0.01 * 2.319);
 }
 
 TEST(ExplosiveEos, ReactionReleasesEnergyThroughTheEos) {

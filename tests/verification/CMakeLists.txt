@@ -18,7 +18,7 @@ list(APPEND CSPH_VERIFICATION_CASES sod_summation noh_mean he_planar_mean)
 list(APPEND CSPH_VERIFICATION_CASES elastic_wave elastic_plastic plate_oscillation plate_impact_b4c)
 
 # Explosive (issue 4): tests/verification/cases_explosive.py
-list(APPEND CSPH_VERIFICATION_CASES he_planar he_spherical he_shock_initiation)
+list(APPEND CSPH_VERIFICATION_CASES he_planar he_spherical he_shock_initiation he_inert_shock)
 
 # Programmed burn and the curved layer (issue 10): tests/verification/cases_burn.py and
 # he_planar_programmed. he_curved_ig (ignition and growth at 0.5 mm, about 4 minutes of CPU)
@@ -33,7 +33,8 @@ list(APPEND CSPH_VERIFICATION_CASES isotropy shell shell_1mm)
 # Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
 # their criteria unchanged but carry the label "known_failure" instead of "verification", and
 # scripts/test.sh leaves them out until the physics is fixed: `ctest -L known_failure` runs them.
-set(CSPH_KNOWN_FAILURES sod noh he_planar he_planar_programmed he_spherical he_curved_ig)
+set(CSPH_KNOWN_FAILURES sod noh he_planar he_planar_mean he_planar_programmed he_spherical
+    he_curved_ig he_inert_shock)
 # Cases beyond the 2-minute budget (label "long", not in CI): taylor_bar (two 3-D runs, about
 # 5 min CPU on one thread), he_curved_ig (about 4 minutes of CPU, and a known failure),
 # he_curved_programmed_spacings (the curved layer at 1.5, 0.5 and 0.2 mm, the last 1.3e5

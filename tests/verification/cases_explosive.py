@@ -8,6 +8,8 @@ he_spherical        diverging spherical detonation from a point detonator (octan
                     front speed vs the 1-D reference csph_det1d from the same lit sphere (E111).
 he_shock_initiation copper flyers at several speeds into unreacted PBX-9404: run distance to detonation
                     falls as the input pressure rises; no detonation at the lowest pressure.
+he_inert_shock      a bar of PBX-9404 with the reaction off onto a rigid wall at 0.5, 1, 2 km/s: the
+                    shocked state against the unreacted solid's Hugoniot.
 
 The reference values (CJ state, Taylor wave, unreacted Hugoniot) are computed here from shell-paper
 Table II, independently of the C++ code. docs/verification.md, section "Explosive (issue 4)", has the
@@ -70,6 +72,20 @@ def pressure_behind(xc, pc, lc, lo, hi):
     return float(a * x_front + b)
 
 
+def density_ratio(s, k, area, x_lo, x_hi):
+    """Mean over the layers (k particles each) with centres in (x_lo, x_hi) of the continuity
+    density over the layer density (layer mass over the layer's volume: the area times half the
+    distance between the two neighbouring layers): 1 where the continuity equation keeps the
+    particles' volumes equal to the space they fill."""
+    x = s["position"][:, 0]
+    xc, rho = layer_means(x, s["density"], k)
+    _, m = layer_means(x, s["mass"], k)
+    geo = k * m[1:-1] / (area * 0.5 * (xc[2:] - xc[:-2]))
+    xm = xc[1:-1]
+    sel = (xm > x_lo) & (xm < x_hi)
+    return float(np.mean(rho[1:-1][sel] / geo[sel]))
+
+
 def jwl_F(k, x):
     return (k["A"] * (x / k["w"] - 1 / k["R1"]) * np.exp(-k["R1"] * x)
             + k["B"] * (x / k["w"] - 1 / k["R2"]) * np.exp(-k["R2"] * x))
@@ -106,13 +122,13 @@ def von_neumann(d):
     return dict(p=p[i], x=x[i], u=us[i] * (1 - x[i]))
 
 
-def unreacted_hugoniot():
-    """(u_p, P) on the unreacted solid's Hugoniot (corrected Eq. 16)."""
+def unreacted_hugoniot(with_x=False):
+    """(u_p, P) on the unreacted solid's Hugoniot (corrected Eq. 16); with_x: also x = rho0/rho."""
     e0 = float(jwl_F(SOLID, 1.0))
     x = np.linspace(0.55, 0.9999, 20000)
     p = hugoniot_p(SOLID, e0, x)
     us = np.sqrt(np.maximum(V0 * p / (1 - x), 0))
-    return us * (1 - x), p
+    return (us * (1 - x), p, x) if with_x else (us * (1 - x), p)
 
 
 def taylor_wave(cj):
@@ -385,6 +401,71 @@ def case_he_shock_initiation(rep, csph, out, threads):
     return save_fig(fig, out, "he_shock_initiation")
 
 
+# ---------------------------------------------------------------------------------------------
+# Inert shock in the unreacted explosive
+
+INERT_SPEEDS = (0.5, 1.0, 2.0)   # km/s, the bar onto the wall
+
+
+def unreacted_state(up):
+    """Rankine-Hugoniot state of the unreacted solid (Table II JWL at lambda = 0) with particle
+    velocity jump up: (P, rho, Us), by interpolation on unreacted_hugoniot()."""
+    u, p, x = unreacted_hugoniot(with_x=True)
+    o = np.argsort(u)
+    P = float(np.interp(up, u[o], p[o]))
+    xs = float(np.interp(up, u[o], x[o]))
+    return P, RHO0 / xs, up / (1.0 - xs)
+
+
+def case_he_inert_shock(rep, csph, out, threads):
+    """The bar of decks/he_inert_shock.toml onto the wall at INERT_SPEEDS: the state at rest behind
+    the reflected shock against the unreacted Hugoniot (p 5 %, rho 1 %, shock speed 2 %)."""
+    deck = os.path.join(DECKS, "he_inert_shock.toml")
+    d = read_deck("he_inert_shock.toml")
+    b = d["bodies"][0]
+    dx = b["spacing"]
+    k = int(round((b["shape"]["box"]["hi"][1] / dx) ** 2))
+    fig, axs = plt.subplots(1, 2, figsize=(13, 4.6), layout="constrained")
+    for n, v in enumerate(INERT_SPEEDS):
+        name = f"he_inert_v{v:g}"
+        rdir, summ = run_csph(rep, csph, deck, out, name, (f"bodies.0.velocity=[{-v},0,0]",), threads)
+        ts, xs = [], []
+        for path in snap.snapshots(rdir):
+            s = snap.load(path)
+            if s["time"] < 0.4 - 1e-9:
+                continue
+            xc, u = layer_means(s["position"][:, 0], s["velocity"][:, 0], k)
+            ts.append(s["time"])
+            xs.append(crossing(xc, u, -0.5 * v))   # the shock: half the velocity jump
+        x = s["position"][:, 0]
+        xc, pc = layer_means(x, s["pressure"], k)
+        _, rc = layer_means(x, s["density"], k)
+        P, rho, us = unreacted_state(v)
+        x_s = xs[-1]
+        x_ref = (us - v) * s["time"]       # from the wall at t = 0, in the wall's frame
+        win = (xc > 5 * dx) & (xc < x_s - 5 * dx)
+        rep.rel(f"he_inert v = {v:g} km/s: p at rest behind the shock (GPa)", float(np.mean(pc[win])), P, 0.05)
+        rep.rel(f"he_inert v = {v:g} km/s: density at rest behind the shock", float(np.mean(rc[win])), rho, 0.01)
+        rep.rel(f"he_inert v = {v:g} km/s: shock speed from the wall, t >= 0.4 us (km/s)",
+                float(np.polyfit(ts, xs, 1)[0]), us - v, 0.02)
+        rep.info(f"he_inert v = {v:g} km/s: continuity density / layer density behind the shock",
+                 density_ratio(s, k, b["shape"]["box"]["hi"][1] ** 2, 5 * dx, x_s - 5 * dx), 1.0)
+        rep.conservation(name, summ)
+        c = f"C{n}"
+        axs[0].plot(xc, pc, ".-", ms=2.5, lw=0.8, color=c, label=f"csph, v = {v:g} km/s")
+        axs[0].plot([0, x_ref, x_ref], [P, P, 0], "--", color=c, lw=1.0, label=f"Hugoniot, P = {P:.2f} GPa")
+        axs[1].plot(xc, rc, ".-", ms=2.5, lw=0.8, color=c, label=f"csph, v = {v:g} km/s")
+        axs[1].plot([0, x_ref, x_ref], [rho, rho, RHO0], "--", color=c, lw=1.0,
+                    label=f"Hugoniot, ρ = {rho:.3f} g/cm³")
+    for ax, lab in zip(axs, ("layer-mean pressure (GPa)", "layer-mean density (g/cm³)")):
+        ax.set_xlabel("x (mm), the wall at 0")
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Inert shock in unreacted PBX-9404 (reaction off), spacing {dx:g} mm, t = {s['time']:g} µs")
+    return save_fig(fig, out, "he_inert_shock")
+
+
 CASES = {"he_planar": case_he_planar, "he_planar_mean": case_he_planar_mean,
          "he_planar_programmed": case_he_planar_programmed, "he_spherical": case_he_spherical,
-         "he_shock_initiation": case_he_shock_initiation}
+         "he_shock_initiation": case_he_shock_initiation, "he_inert_shock": case_he_inert_shock}

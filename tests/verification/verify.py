@@ -422,6 +422,13 @@ def peak_radius(c, qb):
     return c[i], qb[i]
 
 
+def half_height_radius(c, qb, q0):
+    """Outermost radius where a binned profile crosses q0 + (max - q0) / 2: the shock position as
+    the Noh case measures it, for a jump from q0 (ahead) to the profile's maximum."""
+    ok = np.isfinite(qb)
+    return crossing(c[ok], qb[ok], q0 + 0.5 * (np.max(qb[ok]) - q0))
+
+
 def case_sedov(rep, csph, out, threads):
     deck = os.path.join(DECKS, "sedov.toml")
     d = read_deck("sedov.toml")
@@ -449,6 +456,8 @@ def case_sedov(rep, csph, out, threads):
         rep.rel(f"sedov t = {tt:g}: shock radius (density peak)", rp, R, 0.03)
         rep.info(f"sedov t = {tt:g}: radius where density falls through 2 (outer side)",
                  crossing(c[np.isfinite(rb)], rb[np.isfinite(rb)], 2.0), R)
+        rep.info(f"sedov t = {tt:g}: radius of the half-height of the binned jump (outer side)",
+                 half_height_radius(c, rb, rho0), R)
         rep.info(f"sedov t = {tt:g}: peak density (binned, dr = {0.5 * dx:g})", rhop, (gamma + 1) / (gamma - 1),
                  "resolution-limited")
         sub = slice(None, None, max(1, len(r) // 3000))

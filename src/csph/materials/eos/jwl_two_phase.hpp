@@ -9,8 +9,10 @@
 //   (p, T, v_s, v_g) = solve_equilibrium(lambda, v = 1/rho, E = e)                 (Eqs. 10-13,
 //   E70) c^2 = lambda c_g^2 + (1 - lambda) c_s^2,  s = lambda s_g + (1 - lambda) s_s      (Eqs.
 //   14-15, E71)
-// c and s feed the Dukowicz solver and the signal speed. With riemann_c_thermo = 1 the sound
-// speed is max(c of Eq. 14, isentropic mixture c) instead (a stability option, E72).
+// c and s feed the Dukowicz solver and the signal speed. With riemann_c_thermo = 1 (the default)
+// the sound speed is max(c of Eq. 14, isentropic mixture c) (E72): the paper's constant c_s is the
+// sound speed of the uncompressed solid, and with it the impedance of shocked, unreacted explosive
+// is 2-3 times too low (docs/verification.md, he_inert_shock).
 // Ignition and growth (Eq. 5, E73) is advanced once per step by advance_reaction(), with eta of
 // the solid phase and P of the last evaluation frozen over the step (ignition_growth.hpp).
 // The reaction releases its energy through the EOS: e is unchanged when lambda grows, the
@@ -26,10 +28,10 @@
 namespace csph::eos {
 
 struct JwlTwoPhaseOptions {
-  explosive::Pbx9404 set{};       // JWL phases, Q, rate and Riemann parameters
-  double tension_limit = 0.0;     // GPa: p_floor = -tension_limit (0: no tension)
-  bool riemann_c_thermo = false;  // c = max(Eq. 14, isentropic) instead of Eq. 14
-  double ig_tol = 1e-8;           // advance_lambda tolerance
+  explosive::Pbx9404 set{};      // JWL phases, Q, rate and Riemann parameters
+  double tension_limit = 0.0;    // GPa: p_floor = -tension_limit (0: no tension)
+  bool riemann_c_thermo = true;  // c = max(Eq. 14, isentropic) (E72); false: Eq. 14 alone
+  double ig_tol = 1e-8;          // advance_lambda tolerance
 };
 
 // Everything one particle's state gives (pure; used by update() and the unit tests).
