@@ -12,7 +12,8 @@
 set(CSPH_VERIFICATION_CASES sod noh sedov flyer)
 # The same criteria with a scheme option instead of the run defaults (docs/verification.md, "One
 # default scheme"): density by summation (E80) for Sod, the pair-mean continuity (E47) for Noh and
-# the planar detonation. They verify the options; the cases above verify the defaults.
+# the planar detonation. They verify the options; the cases above verify the defaults
+# (he_planar_mean misses its 1 % by 0.05 point with E72 and is a known failure below).
 list(APPEND CSPH_VERIFICATION_CASES sod_summation noh_mean he_planar_mean)
 # Solids (issue 3): tests/verification/cases_solids.py
 list(APPEND CSPH_VERIFICATION_CASES elastic_wave elastic_plastic plate_oscillation plate_impact_b4c)
