@@ -24,7 +24,6 @@ With --plot the figure also shows the model's own D(R), from the 1-D reference c
 1-D reference: window_speed, a line over +-0.4 us). Results go to OUT/results.json; runs that are
 there are not repeated.
 """
-import argparse
 import json
 import os
 import sys
@@ -34,7 +33,7 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "verification"))
 import snap  # noqa: E402
-from verify import DECKS, Report, crossing, run_csph  # noqa: E402
+from verify import DECKS, crossing, run_cached, study_parser  # noqa: E402
 from cases_explosive import cj_state, shell_means  # noqa: E402
 from det1d_ref import det1d, local_speed, window_speed  # noqa: E402
 
@@ -62,13 +61,10 @@ def run(csph, out, dx, sets, threads, k):
     L = edge(dx, k)
     cj = cj_state()
     t_end = 0.8 * L / cj["d"]
-    name = f"dx{dx:g}_L{L:g}"
-    rdir = os.path.join(out, "runs", name)
-    if not os.path.exists(os.path.join(rdir, "summary.json")):
-        run_csph(Report(name), csph, os.path.join(DECKS, "he_spherical.toml"), out, name,
-                 [f"bodies.0.spacing={dx}", f"bodies.0.shape={{box={{lo=[0,0,0],hi=[{L},{L},{L}]}}}}",
-                  "detonators.0.radius=0", f"run.t_end={t_end}", f"output.snapshot_every={t_end / 16}"] + sets,
-                 threads)
+    rdir = run_cached(csph, os.path.join(DECKS, "he_spherical.toml"), out, f"dx{dx:g}_L{L:g}",
+                      [f"bodies.0.spacing={dx}", f"bodies.0.shape={{box={{lo=[0,0,0],hi=[{L},{L},{L}]}}}}",
+                       "detonators.0.radius=0", f"run.t_end={t_end}", f"output.snapshot_every={t_end / 16}"] + sets,
+                      threads)
     h = front_history(rdir, dx, L)
     ts, rf, pf = h[:, 0], h[:, 1], h[:, 2]
     good = np.isfinite(rf)
@@ -99,12 +95,7 @@ def run(csph, out, dx, sets, threads, k):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--csph", default=os.path.join(ROOT, "build", "csph"))
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--spacings", default="1.5,1.0,0.5,0.2,0.1,0.05")
-    ap.add_argument("--set", action="append", default=[])
-    ap.add_argument("--threads", type=int, default=1)
+    ap = study_parser(__doc__, "1.5,1.0,0.5,0.2,0.1,0.05")
     ap.add_argument("--edge-spacings", type=float, default=60.0,
                     help="k in L = max(k dx, min(6, 80 dx)) mm")
     ap.add_argument("--plot")
@@ -137,7 +128,7 @@ def main():
         for r in sorted(res.values(), key=lambda r: (-r["dx"], r["L"])):
             h = np.array(r["history"])
             h = h[np.isfinite(h[:, 1])]
-            rr, v = h[1:-1, 1], (h[2:, 1] - h[:-2, 1]) / (h[2:, 0] - h[:-2, 0])  # over two intervals
+            rr, v = local_speed(h)  # over two snapshot intervals
             cells = [f"{np.interp(R, rr, v) / cj['d']:.3f}" if rr[0] <= R <= rr[-1] else "" for R in radii]
             print(f"| csph {r['dx']:g} mm, L {r['L']:g} mm | " + " | ".join(cells) + " |")
         h = np.loadtxt(ref_path, delimiter=",")

@@ -13,7 +13,6 @@ rho/rho_layer is the products' continuity density over their layer density (case
 from a quarter of the front's distance to 4 spacings behind the front.
 Results go to OUT/results.json; runs that are there are not repeated.
 """
-import argparse
 import json
 import os
 import sys
@@ -23,22 +22,19 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "verification"))
 import snap  # noqa: E402
-from verify import DECKS, Report, run_csph  # noqa: E402
+from verify import DECKS, run_cached, study_parser  # noqa: E402
 from cases_explosive import cj_state, density_ratio, front_history, pressure_behind  # noqa: E402
 
 
-def run(csph, out, dx, sets):
+def run(csph, out, dx, sets, threads):
     L = max(16.0, 64 * dx)
     w = 4 * dx
     cj = cj_state()
     t_end = 0.9 * L / cj["d"]
-    name = f"dx{dx:g}"
-    rdir = os.path.join(out, "runs", name)
-    if not os.path.exists(os.path.join(rdir, "summary.json")):
-        run_csph(Report(name), csph, os.path.join(DECKS, "he_planar.toml"), out, name,
-                 [f"bodies.0.spacing={dx}", f"bodies.0.shape={{box={{lo=[0,0,0],hi=[{L},{w},{w}]}}}}",
-                  f"boundaries.1.hi={w}", f"boundaries.2.hi={w}", f"detonators.0.position=[0,{w / 2},{w / 2}]",
-                  f"run.t_end={t_end}", f"output.snapshot_every={t_end / 10}"] + sets, 1)
+    rdir = run_cached(csph, os.path.join(DECKS, "he_planar.toml"), out, f"dx{dx:g}",
+                      [f"bodies.0.spacing={dx}", f"bodies.0.shape={{box={{lo=[0,0,0],hi=[{L},{w},{w}]}}}}",
+                       f"boundaries.1.hi={w}", f"boundaries.2.hi={w}", f"detonators.0.position=[0,{w / 2},{w / 2}]",
+                       f"run.t_end={t_end}", f"output.snapshot_every={t_end / 10}"] + sets, threads)
     ts, xf, prof = front_history(rdir, 16)
     late = ts >= 0.4 * t_end
     D = float(np.polyfit(ts[late], xf[late], 1)[0])
@@ -52,11 +48,7 @@ def run(csph, out, dx, sets):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--csph", default=os.path.join(ROOT, "build", "csph"))
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--spacings", default="1.0,0.5,0.2,0.1,0.05")
-    ap.add_argument("--set", action="append", default=[])
+    ap = study_parser(__doc__, "1.0,0.5,0.2,0.1,0.05")
     ap.add_argument("--plot")
     ap.add_argument("--label", default="run defaults")
     ap.add_argument("--extra", action="append", default=[],
@@ -65,7 +57,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     res = []
     for dx in (float(s) for s in a.spacings.split(",")):
-        r = run(os.path.abspath(a.csph), a.out, dx, a.set)
+        r = run(os.path.abspath(a.csph), a.out, dx, a.set, a.threads)
         res.append(r)
         print(f"dx {dx:5g} mm: D {r['D']:.4f} km/s ({100 * r['D_err']:+.2f} %), P behind {r['P']:.2f} GPa "
               f"({100 * r['P_err']:+.1f} %), peak {r['p_peak']:.1f}, rho/rho_layer {r['rho_ratio']:.3f}, "

@@ -11,7 +11,6 @@ radius of the half-height of the binned jump on the outer side (the Noh case's m
 against R(t) of the similarity solution, and the peak density (exact 6). Bins are dx/2 wide.
 Results go to OUT/results.json; runs that are there are not repeated.
 """
-import argparse
 import json
 import os
 import sys
@@ -33,11 +32,8 @@ def run(csph, out, dx, sets, threads):
     rho0 = d["bodies"][0]["density"]
     rmax = d["bodies"][0]["shape"]["box"]["hi"][0]
     _, xi0 = exact.sedov_alpha(1.4)
-    name = f"dx{dx:g}"
-    rdir = os.path.join(out, "runs", name)
-    if not os.path.exists(os.path.join(rdir, "summary.json")):
-        verify.run_csph(verify.Report(name), csph, os.path.join(verify.DECKS, "sedov.toml"), out, name,
-                        [f"bodies.0.spacing={dx}"] + sets, threads)
+    rdir = verify.run_cached(csph, os.path.join(verify.DECKS, "sedov.toml"), out, f"dx{dx:g}",
+                             [f"bodies.0.spacing={dx}"] + sets, threads)
     rows = []
     for tt in TIMES:
         s = snap.at_time(rdir, tt)
@@ -52,12 +48,7 @@ def run(csph, out, dx, sets, threads):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--csph", default=os.path.join(ROOT, "build", "csph"))
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--spacings", default="0.05,0.025")
-    ap.add_argument("--set", action="append", default=[])
-    ap.add_argument("--threads", type=int, default=1)
+    ap = verify.study_parser(__doc__, "0.05,0.025")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     res = []

@@ -19,7 +19,8 @@ list(APPEND CSPH_VERIFICATION_CASES sod_summation noh_mean he_planar_mean)
 list(APPEND CSPH_VERIFICATION_CASES elastic_wave elastic_plastic plate_oscillation plate_impact_b4c)
 
 # Explosive (issue 4): tests/verification/cases_explosive.py
-list(APPEND CSPH_VERIFICATION_CASES he_planar he_spherical he_shock_initiation he_inert_shock)
+list(APPEND CSPH_VERIFICATION_CASES he_planar he_spherical he_shock_initiation he_inert_shock
+     inert_shock_materials)
 
 # Programmed burn and the curved layer (issue 10): tests/verification/cases_burn.py and
 # he_planar_programmed. he_curved_ig (ignition and growth at 0.5 mm, about 4 minutes of CPU)

@@ -10,6 +10,9 @@ he_shock_initiation copper flyers at several speeds into unreacted PBX-9404: run
                     falls as the input pressure rises; no detonation at the lowest pressure.
 he_inert_shock      a bar of PBX-9404 with the reaction off onto a rigid wall at 0.5, 1, 2 km/s: the
                     shocked state against the unreacted solid's Hugoniot.
+inert_shock_materials
+                    the same wall at 1 km/s for copper, lead, plexiglass and boron carbide (strength
+                    off) against the Hugoniots of their EOS.
 
 The reference values (CJ state, Taylor wave, unreacted Hugoniot) are computed here from shell-paper
 Table II, independently of the C++ code. docs/verification.md, section "Explosive (issue 4)", has the
@@ -20,7 +23,6 @@ import os
 
 import numpy as np
 
-import verify
 from verify import DECKS, crossing, layer_means, plt, read_deck, run_csph, save_fig
 import snap
 from det1d_ref import det1d
@@ -122,13 +124,13 @@ def von_neumann(d):
     return dict(p=p[i], x=x[i], u=us[i] * (1 - x[i]))
 
 
-def unreacted_hugoniot(with_x=False):
-    """(u_p, P) on the unreacted solid's Hugoniot (corrected Eq. 16); with_x: also x = rho0/rho."""
+def unreacted_hugoniot():
+    """(u_p, P, x = rho0/rho) on the unreacted solid's Hugoniot (corrected Eq. 16)."""
     e0 = float(jwl_F(SOLID, 1.0))
     x = np.linspace(0.55, 0.9999, 20000)
     p = hugoniot_p(SOLID, e0, x)
     us = np.sqrt(np.maximum(V0 * p / (1 - x), 0))
-    return (us * (1 - x), p, x) if with_x else (us * (1 - x), p)
+    return us * (1 - x), p, x
 
 
 def taylor_wave(cj):
@@ -320,7 +322,7 @@ CU = (8.93, 3.94, 1.489)                     # cu_ofhc library set: rho0, c0, s
 
 def input_pressure(v):
     """Impedance match of the copper flyer (linear Us-up) with the unreacted PBX-9404 Hugoniot."""
-    up, p = unreacted_hugoniot()
+    up, p, _ = unreacted_hugoniot()
     o = np.argsort(up)
     up, p = up[o], p[o]
     rho, c, s = CU
@@ -410,11 +412,60 @@ INERT_SPEEDS = (0.5, 1.0, 2.0)   # km/s, the bar onto the wall
 def unreacted_state(up):
     """Rankine-Hugoniot state of the unreacted solid (Table II JWL at lambda = 0) with particle
     velocity jump up: (P, rho, Us), by interpolation on unreacted_hugoniot()."""
-    u, p, x = unreacted_hugoniot(with_x=True)
+    u, p, x = unreacted_hugoniot()
     o = np.argsort(u)
     P = float(np.interp(up, u[o], p[o]))
     xs = float(np.interp(up, u[o], x[o]))
     return P, RHO0 / xs, up / (1.0 - xs)
+
+
+# The same wall test for the other materials of the shell and copper: library set (rho0, c0, s) of
+# the linear Us-up Mie-Grueneisen sets, or the B4C polynomial (rho0, K1, K2, K3); strength off.
+INERT_OTHERS = {"cu_ofhc": ("mg", CU), "pb_shell_paper": ("mg", (11.35, 2.58, 1.26)),
+                "pmma_shell_paper": ("mg", (1.19, 3.5, 1.15)),
+                "b4c_adjusted": ("poly", (2.51, 233.0, -593.0, 2800.0))}
+INERT_OTHER_SPEED = 1.0  # km/s
+INERT_OTHER_T_END = 1.2  # us: the B4C shock (8.5 km/s from the wall) stays inside the 12 mm bar
+
+
+def other_state(kind, q, up):
+    """(P, rho, Us) at rest behind a shock of particle-velocity jump up: the linear Us-up Hugoniot,
+    or for P(mu) = K1 mu + K2 mu^2 + K3 mu^3 the root of P(mu) = rho0 up^2 (1 + mu) / mu."""
+    if kind == "mg":
+        rho0, c0, s = q
+        us = c0 + s * up
+        return rho0 * us * up, rho0 * us / (us - up), us
+    rho0, k1, k2, k3 = q
+    mu = np.linspace(1e-4, 1.0, 200001)
+    f = k1 * mu + k2 * mu ** 2 + k3 * mu ** 3 - rho0 * up ** 2 * (1 + mu) / mu
+    i = int(np.argmax(f > 0))
+    m = mu[i - 1] - f[i - 1] * (mu[i] - mu[i - 1]) / (f[i] - f[i - 1])
+    return k1 * m + k2 * m ** 2 + k3 * m ** 3, rho0 * (1 + m), up * (1 + m) / m
+
+
+def wall_shock(rdir, k, v):
+    """The bar on the wall: the shock position (layer-mean u_x at -v/2) in every snapshot from
+    0.4 us on, and the layer means x, p, rho of the last snapshot."""
+    ts, xs = [], []
+    for path in snap.snapshots(rdir):
+        s = snap.load(path)
+        if s["time"] < 0.4 - 1e-9:
+            continue
+        xc, u = layer_means(s["position"][:, 0], s["velocity"][:, 0], k)
+        ts.append(s["time"])
+        xs.append(crossing(xc, u, -0.5 * v))
+    x = s["position"][:, 0]
+    xc, pc = layer_means(x, s["pressure"], k)
+    _, rc = layer_means(x, s["density"], k)
+    return np.array(ts), np.array(xs), xc, pc, rc, s
+
+
+def wall_criteria(rep, label, ts, xs, xc, pc, rc, dx, P, rho, us, v):
+    """p 5 %, rho 1 % over [5 dx, x_s - 5 dx] and the shock speed 2 % against the Hugoniot."""
+    win = (xc > 5 * dx) & (xc < xs[-1] - 5 * dx)
+    rep.rel(f"{label}: p at rest behind the shock (GPa)", float(np.mean(pc[win])), P, 0.05)
+    rep.rel(f"{label}: density at rest behind the shock", float(np.mean(rc[win])), rho, 0.01)
+    rep.rel(f"{label}: shock speed from the wall, t >= 0.4 us (km/s)", float(np.polyfit(ts, xs, 1)[0]), us - v, 0.02)
 
 
 def case_he_inert_shock(rep, csph, out, threads):
@@ -424,33 +475,19 @@ def case_he_inert_shock(rep, csph, out, threads):
     d = read_deck("he_inert_shock.toml")
     b = d["bodies"][0]
     dx = b["spacing"]
-    k = int(round((b["shape"]["box"]["hi"][1] / dx) ** 2))
+    area = b["shape"]["box"]["hi"][1] ** 2
+    k = int(round(area / dx ** 2))
     fig, axs = plt.subplots(1, 2, figsize=(13, 4.6), layout="constrained")
     for n, v in enumerate(INERT_SPEEDS):
         name = f"he_inert_v{v:g}"
         rdir, summ = run_csph(rep, csph, deck, out, name, (f"bodies.0.velocity=[{-v},0,0]",), threads)
-        ts, xs = [], []
-        for path in snap.snapshots(rdir):
-            s = snap.load(path)
-            if s["time"] < 0.4 - 1e-9:
-                continue
-            xc, u = layer_means(s["position"][:, 0], s["velocity"][:, 0], k)
-            ts.append(s["time"])
-            xs.append(crossing(xc, u, -0.5 * v))   # the shock: half the velocity jump
-        x = s["position"][:, 0]
-        xc, pc = layer_means(x, s["pressure"], k)
-        _, rc = layer_means(x, s["density"], k)
+        ts, xs, xc, pc, rc, s = wall_shock(rdir, k, v)
         P, rho, us = unreacted_state(v)
-        x_s = xs[-1]
-        x_ref = (us - v) * s["time"]       # from the wall at t = 0, in the wall's frame
-        win = (xc > 5 * dx) & (xc < x_s - 5 * dx)
-        rep.rel(f"he_inert v = {v:g} km/s: p at rest behind the shock (GPa)", float(np.mean(pc[win])), P, 0.05)
-        rep.rel(f"he_inert v = {v:g} km/s: density at rest behind the shock", float(np.mean(rc[win])), rho, 0.01)
-        rep.rel(f"he_inert v = {v:g} km/s: shock speed from the wall, t >= 0.4 us (km/s)",
-                float(np.polyfit(ts, xs, 1)[0]), us - v, 0.02)
+        wall_criteria(rep, f"he_inert v = {v:g} km/s", ts, xs, xc, pc, rc, dx, P, rho, us, v)
         rep.info(f"he_inert v = {v:g} km/s: continuity density / layer density behind the shock",
-                 density_ratio(s, k, b["shape"]["box"]["hi"][1] ** 2, 5 * dx, x_s - 5 * dx), 1.0)
+                 density_ratio(s, k, area, 5 * dx, xs[-1] - 5 * dx), 1.0)
         rep.conservation(name, summ)
+        x_ref = (us - v) * s["time"]       # from the wall at t = 0, in the wall's frame
         c = f"C{n}"
         axs[0].plot(xc, pc, ".-", ms=2.5, lw=0.8, color=c, label=f"csph, v = {v:g} km/s")
         axs[0].plot([0, x_ref, x_ref], [P, P, 0], "--", color=c, lw=1.0, label=f"Hugoniot, P = {P:.2f} GPa")
@@ -466,6 +503,41 @@ def case_he_inert_shock(rep, csph, out, threads):
     return save_fig(fig, out, "he_inert_shock")
 
 
+def case_inert_shock_materials(rep, csph, out, threads):
+    """The wall test of he_inert_shock at 1 km/s for the shell's other materials and copper
+    (INERT_OTHERS: the deck's material replaced by the library set, strength off), against the
+    Hugoniot of each set's EOS: p 5 %, rho 1 %, shock speed 2 %."""
+    deck = os.path.join(DECKS, "he_inert_shock.toml")
+    b = read_deck("he_inert_shock.toml")["bodies"][0]
+    dx = b["spacing"]
+    k = int(round((b["shape"]["box"]["hi"][1] / dx) ** 2))
+    text = open(deck).read()
+    a, z = text.index("[materials.he]"), text.index("[[bodies]]")
+    v = INERT_OTHER_SPEED
+    fig, ax = plt.subplots(figsize=(7.5, 4.6), layout="constrained")
+    for n, (lib, (kind, q)) in enumerate(INERT_OTHERS.items()):
+        name = f"inert_{lib}"
+        path = os.path.join(out, f"{name}.toml")
+        with open(path, "w") as f:
+            f.write(text[:a] + f'[materials.he]\nlibrary = "{lib}"\nstrength = "none"\n\n' + text[z:])
+        rdir, summ = run_csph(rep, csph, path, out, name,
+                              (f"bodies.0.velocity=[{-v},0,0]", f"run.t_end={INERT_OTHER_T_END}"), threads)
+        ts, xs, xc, pc, rc, s = wall_shock(rdir, k, v)
+        P, rho, us = other_state(kind, q, v)
+        wall_criteria(rep, f"{lib} v = {v:g} km/s", ts, xs, xc, pc, rc, dx, P, rho, us, v)
+        rep.conservation(name, summ)
+        ax.plot(xc, pc / P, ".-", ms=2.5, lw=0.8, color=f"C{n}", label=f"{lib} (Hugoniot P = {P:.2f} GPa)")
+        x_ref = (us - v) * s["time"]
+        ax.plot([0, x_ref, x_ref], [1, 1, 0], "--", color=f"C{n}", lw=1.0)
+    ax.set_xlabel("x (mm), the wall at 0")
+    ax.set_ylabel("layer-mean p / Hugoniot P")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(f"Bar onto a rigid wall at {v:g} km/s, strength off, spacing {dx:g} mm, t = {INERT_OTHER_T_END:g} µs")
+    return save_fig(fig, out, "inert_shock_materials")
+
+
 CASES = {"he_planar": case_he_planar, "he_planar_mean": case_he_planar_mean,
          "he_planar_programmed": case_he_planar_programmed, "he_spherical": case_he_spherical,
-         "he_shock_initiation": case_he_shock_initiation, "he_inert_shock": case_he_inert_shock}
+         "he_shock_initiation": case_he_shock_initiation, "he_inert_shock": case_he_inert_shock,
+         "inert_shock_materials": case_inert_shock_materials}

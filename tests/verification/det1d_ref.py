@@ -1,11 +1,10 @@
 """The 1-D detonation reference csph_det1d (tools/det1d.cpp, E111) for the verification cases and
 tools/det_initiation.py: run it, read its front history, take local speeds."""
 import os
-import resource
-import subprocess
-import time
 
 import numpy as np
+
+from timing import run_timed
 
 
 def det1d(csph, rep, name, *args):
@@ -13,16 +12,12 @@ def det1d(csph, rep, name, *args):
     error. The run's time goes into the report."""
     exe = os.path.join(os.path.dirname(os.path.abspath(csph)), "csph_det1d")
     cmd = [exe] + [str(a) for a in args]
-    t0 = time.monotonic()
-    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    proc, wall, cpu = run_timed(cmd, merge_stderr=False)
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited with status {proc.returncode}: {proc.stderr[-2000:]}")
     if rep is not None:
         rep.runs[name] = dict(command=" ".join([os.path.basename(exe)] + cmd[1:]),
-                              wall_seconds=round(time.monotonic() - t0, 2),
-                              cpu_seconds=round(c1.ru_utime - c0.ru_utime + c1.ru_stime - c0.ru_stime, 2))
+                              wall_seconds=round(wall, 2), cpu_seconds=round(cpu, 2))
     rows = [ln for ln in proc.stdout.splitlines() if ln and ln[0].isdigit()]
     return np.array([[float(v) for v in ln.split(",")] for ln in rows])
 

@@ -18,7 +18,6 @@ import math
 import os
 import resource
 import shutil
-import subprocess
 import sys
 import time
 import tomllib
@@ -31,6 +30,7 @@ sys.path.insert(0, HERE)
 
 import exact  # noqa: E402
 import snap  # noqa: E402
+from timing import run_timed  # noqa: E402
 
 import matplotlib  # noqa: E402
 
@@ -128,12 +128,7 @@ def run_csph(rep, csph, deck, out, name, sets=(), threads=2):
     # case's own overrides, to every run of the case. Unset in ctest.
     for s in filter(None, os.environ.get("CSPH_VERIFY_SETS", "").split(";")):
         cmd += ["--set", s.strip()]
-    t0 = time.monotonic()
-    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    wall = time.monotonic() - t0
-    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
+    proc, wall, cpu = run_timed(cmd, merge_stderr=True)
     with open(os.path.join(out, f"{name}.log"), "w") as f:
         f.write(" ".join(cmd) + "\n\n" + proc.stdout)
     if proc.returncode != 0:
@@ -147,6 +142,27 @@ def run_csph(rep, csph, deck, out, name, sets=(), threads=2):
     print(f"  run {name}: {summary.get('particles_initial')} particles, {summary.get('steps')} steps, "
           f"{wall:.1f} s wall, {cpu:.1f} s CPU", flush=True)
     return rdir, summary
+
+
+def run_cached(csph, deck, out, name, sets=(), threads=1):
+    """run_csph for the study tools (tools/det_*.py, tools/sedov_resolution.py): the run directory
+    OUT/runs/NAME, run only if it holds no summary.json yet."""
+    rdir = os.path.join(out, "runs", name)
+    if not os.path.exists(os.path.join(rdir, "summary.json")):
+        run_csph(Report(name), csph, deck, out, name, sets, threads)
+    return rdir
+
+
+def study_parser(doc, spacings):
+    """The command line the study tools share: --csph, --out, --spacings (default `spacings`),
+    --set (repeatable, given to every run) and --threads."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--csph", default=os.path.join(ROOT, "build", "csph"))
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--spacings", default=spacings)
+    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--threads", type=int, default=1)
+    return ap
 
 
 def read_deck(name):
