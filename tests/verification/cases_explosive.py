@@ -317,6 +317,7 @@ def case_he_spherical(rep, csph, out, threads):
 # Shock initiation by a flyer
 
 FLYER_SPEEDS = (0.05, 0.1, 0.2, 0.35, 0.6, 1.0)   # km/s, copper
+T_EARLY = 0.2  # us: the snapshot at which he_shock_initiation reports what carries the wave
 CU = (8.93, 3.94, 1.489)                     # cu_ofhc library set: rho0, c0, s
 
 
@@ -353,12 +354,16 @@ def case_he_shock_initiation(rep, csph, out, threads):
         ts, xs, pm = [], [], []
         run = float("nan")
         t_run = float("nan")
+        early = None  # (t, peak layer-mean p, lambda of the first layer) at the snapshot nearest 0.2 us
         for path in snap.snapshots(rdir):
             s = snap.load(path)
             m = s["material"] == hid
             if s["time"] <= 0 or not np.any(m):
                 continue
             xc, pc = layer_means(s["position"][m, 0], s["pressure"][m], k)
+            if early is None or abs(s["time"] - T_EARLY) < abs(early[0] - T_EARLY):
+                _, lc = layer_means(s["position"][m, 0], s["reaction_progress"][m], k)
+                early = (s["time"], pc.max(), lc[0])
             if pc.max() <= 0.5 * p_in:
                 continue
             # Leading shock: rightmost crossing of half the input pressure (the explosive ahead is at 0).
@@ -373,6 +378,10 @@ def case_he_shock_initiation(rep, csph, out, threads):
         rep.info(f"he_si v = {v:g} km/s: input pressure (impedance match, unreacted Hugoniot)", p_in, "", "GPa")
         rep.info(f"he_si v = {v:g} km/s: run distance to detonation (p >= 0.8 P_CJ)", run, "",
                  "mm (nan: none in the sample)")
+        if early is not None:
+            # What carries the wave early on: the input shock (ratio near 1) or the reaction (above 1).
+            rep.info(f"he_si v = {v:g} km/s: peak layer-mean p over the input at t = {early[0]:g} us",
+                     early[1] / p_in, "", f"(lambda of the impact-face layer {early[2]:.3g})")
     det = [(p, r) for (_, p, r, _) in results if not math.isnan(r)]
     none = [p for (_, p, r, _) in results if math.isnan(r)]
     mono = len(det) >= 3 and all(det[i + 1][1] < det[i][1] for i in range(len(det) - 1))
