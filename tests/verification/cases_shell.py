@@ -14,8 +14,15 @@ shell      quarter model at 2 mm (the demo's resolution) to 16 us, past the deto
            interface layers within 0.1 spacing of dx/2 (E84); conservation with removal booked.
 shell_1mm  label long: the same at 1 mm to 40 us, with the observations of tools/validate_shell.py
            reported (INFO) for docs/validation.md.
+
+Both cases also compare their observations with the record that docs/validation.md was written
+from (docs/records/shell_{2mm,1mm}.json, written by `validate_shell.py RUN --json`): the 2 mm
+case compares what a 16 us run has (arrivals, failure fronts to 12 us, the rear-pole loading),
+the 1 mm case every number. A deviation beyond RECORD_TOL means that docs/validation.md no
+longer describes main: re-measure it with its commands and rewrite the record.
 """
 import json
+import math
 import os
 import subprocess
 import sys
@@ -23,6 +30,15 @@ import sys
 from verify import DECKS, ROOT, run_csph
 
 ARRIVAL_TOL = 0.02
+RECORDS = os.path.join(ROOT, "docs", "records")
+# Agreement with the record, by the unit in the key's name: the snapshots are 1 us apart, the
+# angular bins 0.5 deg, and a record re-measured on another thread count agrees to the printed digits.
+RECORD_TOL = {"_us": ("abs", 0.05), "_deg": ("abs", 1.0), "_mm": ("abs", 0.1),
+              "_GPa": ("rel", 0.03), "p10_p50_p90": ("abs", 0.02)}
+# What a run to 16 us (the CI case) measures; the rest needs the run to 40 us.
+EARLY_KEYS = ("arrival_equator_us", "geodesic_equator_us", "arrival_rear_pole_us",
+              "geodesic_rear_pole_us", "failure_vs_detonation_front", "b4c_rear_pole_loaded_us",
+              "arrival_rear_minus_170_us")
 
 
 def analyse(rep, csph, rdir):
@@ -63,8 +79,61 @@ def shell_case(rep, csph, out, threads, spacing, t_end, name):
     return o
 
 
+def record_tolerance(path):
+    """(kind, tolerance) for one number of a record, from its path ("radii.32.4.b4c_mean")."""
+    if path.startswith("failure_vs_detonation_front"):   # rows (t us, failure deg, detonation deg)
+        return RECORD_TOL["_us"] if path.endswith("[0]") else RECORD_TOL["_deg"]
+    leaf = path.rsplit(".", 1)[-1].split("[")[0]
+    if path.startswith("radii.") and leaf != "time_us":   # the boundary radii, mm
+        return RECORD_TOL["_mm"]
+    for unit, tol in RECORD_TOL.items():
+        if leaf.endswith(unit) or unit + "_" in leaf:   # "..._deg" or "..._deg_at_..."
+            return tol
+    raise KeyError(f"no record tolerance for {path}")
+
+
+def record_deviations(o, rec, path=""):
+    """(path, measured, recorded, deviation in tolerances) for every number of the record rec.
+
+    A nan in the record (nothing observed) must be nan in the run too; a number the run lacks
+    counts as an infinite deviation."""
+    if isinstance(rec, dict):
+        o = o if isinstance(o, dict) else {}
+        return [row for k, r in rec.items()
+                for row in record_deviations(o.get(k), r, f"{path}.{k}" if path else k)]
+    if isinstance(rec, (list, tuple)):
+        o = o if isinstance(o, (list, tuple)) else []
+        return [row for i, r in enumerate(rec)
+                for row in record_deviations(o[i] if i < len(o) else None, r, f"{path}[{i}]")]
+    kind, tol = record_tolerance(path)
+    if not isinstance(o, (int, float)):
+        dev = math.inf
+    elif math.isnan(rec) or math.isnan(o):
+        dev = 0.0 if math.isnan(rec) and math.isnan(o) else math.inf
+    else:
+        dev = abs(o - rec) / (tol if kind == "abs" else tol * abs(rec))
+    return [(path, o, rec, dev)]
+
+
+def check_record(rep, o, name, keys=None):
+    """Compare the observations o with docs/records/NAME.json (the keys given, or all)."""
+    with open(os.path.join(RECORDS, f"{name}.json")) as f:
+        rec = next(iter(json.load(f).values()))
+    rows = record_deviations({k: o.get(k) for k in keys or rec}, {k: rec[k] for k in keys or rec})
+    for path, m, r, dev in rows:
+        if dev > 1.0:
+            rep.info(f"{name} record: {path} moved", m if isinstance(m, (int, float)) else math.nan,
+                     r, f"{dev:.3g} tolerances")
+    path, _, _, worst = max(rows, key=lambda row: row[3])
+    rep.check(f"{name}: observations as in docs/records/{name}.json (largest deviation in "
+              f"tolerances, at {path})", worst, 0.0, "<= 1 (else re-measure docs/validation.md)",
+              worst <= 1.0)
+
+
 def case_shell(rep, csph, out, threads):
-    shell_case(rep, csph, out, threads, 2.0, 16.0, "shell_2mm")
+    o = shell_case(rep, csph, out, threads, 2.0, 16.0, "shell_2mm")
+    o["failure_vs_detonation_front"] = [r for r in o["failure_vs_detonation_front"] if r[0] <= 12.0]
+    check_record(rep, o, "shell_2mm", EARLY_KEYS)
 
 
 def case_shell_1mm(rep, csph, out, threads):
@@ -74,6 +143,7 @@ def case_shell_1mm(rep, csph, out, threads):
             rep.info(k, v)
     with open(os.path.join(out, "observations.json"), "w") as f:
         json.dump(o, f, indent=1)
+    check_record(rep, o, "shell_1mm")
 
 
 CASES = {"shell": case_shell, "shell_1mm": case_shell_1mm}
