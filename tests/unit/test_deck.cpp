@@ -69,7 +69,7 @@ auto v3(const Vec3& v) {
 auto tie_of(const RunSpec& r) {
   return std::make_tuple(r.t_end, r.cfl, r.kernel, r.riemann, r.h_factor, r.neighbor_skin,
                          r.dt_initial, r.dt_max, r.dt_min, r.dt_growth, r.density_change,
-                         r.max_steps, r.threads);
+                         r.max_steps, r.threads, r.volume_consistency);
 }
 auto tie_of(const OutputSpec& o) {
   return std::make_tuple(o.snapshot_times, o.snapshot_every, o.checkpoint_every,
@@ -419,6 +419,18 @@ TEST(Deck, TimeStepFloor) {
   expect_error(kBase, {"run.dt_min", "must be > 0"}, {"run.dt_min=0"});
   expect_error(with(kBase, "cfl = 0.3", "cfl = 0.3\ndt_min = 1e-3\ndt_initial = 1e-4"),
                {"test.toml:5:", "run.dt_initial", "must be 0 or >= run.dt_min"});
+}
+
+// E113: run.volume_consistency, off by default, round-trips through the resolved deck, and is
+// refused with a summation density and out of its range.
+TEST(Deck, VolumeConsistency) {
+  EXPECT_EQ(parse_deck(kBase, "test.toml").run.volume_consistency, 0.0);
+  const SimulationConfig c = parse_deck(kBase, "test.toml", {"run.volume_consistency=1"});
+  EXPECT_EQ(c.run.volume_consistency, 1.0);
+  EXPECT_EQ(parse_deck(c.resolved_toml, "again.toml").run.volume_consistency, 1.0);
+  expect_error(kBase, {"run.volume_consistency", "must be 0 with run.continuity"},
+               {"run.volume_consistency=1", "run.continuity=\"summation\""});
+  expect_error(kBase, {"run.volume_consistency"}, {"run.volume_consistency=-1"});
 }
 
 // A denormal component: scaled by the largest component, not by its overflowing reciprocal.

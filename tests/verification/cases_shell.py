@@ -116,7 +116,13 @@ def record_deviations(o, rec, path=""):
 
 
 def check_record(rep, o, name, keys=None):
-    """Compare the observations o with docs/records/NAME.json (the keys given, or all)."""
+    """Compare the observations o with docs/records/NAME.json (the keys given, or all).
+
+    The records describe the run defaults: with other settings (CSPH_VERIFY_SETS, the scheme
+    table) there is nothing to compare."""
+    if os.environ.get("CSPH_VERIFY_SETS"):
+        rep.info(f"{name}: not compared with docs/records/{name}.json (CSPH_VERIFY_SETS given)", 0.0)
+        return
     with open(os.path.join(RECORDS, f"{name}.json")) as f:
         rec = next(iter(json.load(f).values()))
     rows = record_deviations({k: o.get(k) for k in keys or rec}, {k: rec[k] for k in keys or rec})

@@ -24,6 +24,7 @@ struct RunSpec {
   std::string reconstruction = "muscl";  // "muscl" | "none" (first order)
   bool kernel_correction = true;         // kernel-gradient correction of the pair terms (E37)
   std::string continuity = "riemann";    // "riemann" (u*, E30) | "mean" (E47) | "summation" (E80)
+  double volume_consistency = 0;         // alpha of E113 (continuity density relaxed to the arrangement), 0: off
   double h_factor = 1.2;                 // h = h_factor * (m/rho)^(1/3)
   double neighbor_skin = 0.1;            // Verlet skin, fraction of h
   double dt_initial = 0;                 // 0: from the CFL vote

@@ -59,9 +59,9 @@ constexpr double kMaxStepsAtFloor = 1e10;
 void read_run(const Table& root, SimulationConfig& c) {
   const Table t =
       root.table("run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction",
-                         "continuity", "h_factor", "neighbor_skin", "dt_initial", "dt_max",
-                         "dt_min", "dt_growth", "density_change", "max_steps", "threads",
-                         "escape_radius", "escape_center"});
+                         "continuity", "volume_consistency", "h_factor", "neighbor_skin",
+                         "dt_initial", "dt_max", "dt_min", "dt_growth", "density_change",
+                         "max_steps", "threads", "escape_radius", "escape_center"});
   RunSpec& r = c.run;
   r.t_end = t.number("t_end", kPositive);
   r.cfl = t.number("cfl", r.cfl, Range{0.0, 1.0, true, false});
@@ -70,6 +70,12 @@ void read_run(const Table& root, SimulationConfig& c) {
   r.reconstruction = t.choice("reconstruction", r.reconstruction, {"muscl", "none"});
   r.kernel_correction = t.boolean("kernel_correction", r.kernel_correction);
   r.continuity = t.choice("continuity", r.continuity, {"riemann", "mean", "summation"});
+  r.volume_consistency =
+      t.number("volume_consistency", r.volume_consistency, Range{0.0, 10.0});  // E113
+  if (r.volume_consistency > 0 && r.continuity == "summation")
+    t.fail_at("volume_consistency",
+              "must be 0 with run.continuity = \"summation\" (the density is the kernel sum "
+              "there)");
   r.h_factor = t.number("h_factor", r.h_factor, Range{0.8, 3.0});
   r.neighbor_skin = t.number("neighbor_skin", r.neighbor_skin, Range{0.0, 1.0});
   r.dt_initial = t.number("dt_initial", r.dt_initial, kNonNegative);

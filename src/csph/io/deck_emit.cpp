@@ -58,6 +58,8 @@ std::string emit_resolved(const SimulationConfig& c) {
      "pair gradients with (M_i^-1 + M_j^-1)/2");
   kv(o, "continuity", toml_quote(r.continuity),
      "riemann: u* (E30); mean: pair-mean velocity (E47); summation: sum m W (E80)");
+  kv(o, "volume_consistency", num(r.volume_consistency),
+     "alpha of E113: continuity density relaxed to the particle arrangement, 0: off");
   kv(o, "h_factor", num(r.h_factor));
   kv(o, "neighbor_skin", num(r.neighbor_skin), "fraction of h");
   kv(o, "dt_initial", num(r.dt_initial), "us, 0: from the CFL vote");

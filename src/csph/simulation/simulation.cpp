@@ -12,6 +12,7 @@
 #include "csph/physics/ghosts.hpp"
 #include "csph/physics/gradients.hpp"
 #include "csph/physics/summation.hpp"
+#include "csph/physics/volume_consistency.hpp"
 #include "csph/setup/fill.hpp"
 #include "csph/simulation/packing_report.hpp"
 
@@ -55,6 +56,10 @@ void Simulation::build_materials() {
     has_removal_ = has_removal_ || materials_.back()->removes();
   }
   has_removal_ = has_removal_ || cfg_.run.escape_radius > 0;
+  if (cfg_.run.volume_consistency > 0) {  // E113
+    ps_.enable(F::volume_reference.index);
+    ps_.enable(F::support_measure.index);
+  }
   if (has_reactive_) ph_he_ = timer_.phase("reaction");
   burn_speed_.assign(materials_.size(), 0.0);
   programmed_.assign(materials_.size(), 0);
@@ -156,6 +161,15 @@ void Simulation::step() {
           materials_[m]->correct_state(ps_, ranges_[m].first, ranges_[m].second, dt_);
     }
   });
+  if (cfg_.run.volume_consistency > 0) {  // E113: rho^{n+1} relaxed to the arrangement at x^{n+1}
+    PhaseTimer::Scope s(timer_, ph_grad_);
+    apply_halo({F::position.index, F::smoothing_length.index, F::density.index});
+    compute_kernel_sums(ps_, nl_, pair_opt_.kernel, vc_sum_);
+    apply_halo({F::support_measure.index});
+    mark_full_support(ps_, nl_, vc_full_);
+    relax_volume_consistency(ps_, vc_sum_, vc_full_, dt_, cfg_.run.volume_consistency);
+    update_smoothing_length(ps_, int_opt_.h_factor);
+  }
   if (has_reactive_) {
     PhaseTimer::Scope s(timer_, ph_he_);
     advance_reactions(t_, dt_);  // Eq. 5 over the step, then detonators due in (t, t + dt]

@@ -168,13 +168,15 @@ class Simulation {
   DtVote vote_;
   std::int64_t step_ = 0, rebuilds_ = 0, pairs_total_ = 0;
   bool force_rebuild_ = true;
-  bool summation_density_ = false;   // run.continuity = "summation" (E80)
-  std::vector<double> rho_sum_;      // its density at the last evaluation, owned order
-  bool has_strength_ = false;        // some material has a strength model (gradients, S, c_L)
-  std::size_t snapshot_index_ = 0;   // snapshots written so far
-  std::size_t next_time_index_ = 0;  // into cfg_.output.snapshot_times
-  double next_every_ = 0;            // next snapshot_every time
-  double next_ckpt_time_ = 0;        // next checkpoint_every time
+  bool summation_density_ = false;     // run.continuity = "summation" (E80)
+  std::vector<double> rho_sum_;        // its density at the last evaluation, owned order
+  std::vector<double> vc_sum_;         // E113: S_i of the last relaxation
+  std::vector<std::uint8_t> vc_full_;  // E113: full support
+  bool has_strength_ = false;          // some material has a strength model (gradients, S, c_L)
+  std::size_t snapshot_index_ = 0;     // snapshots written so far
+  std::size_t next_time_index_ = 0;    // into cfg_.output.snapshot_times
+  double next_every_ = 0;              // next snapshot_every time
+  double next_ckpt_time_ = 0;          // next checkpoint_every time
   Totals initial_;
   std::size_t particles_initial_ = 0;
   Model model_;
