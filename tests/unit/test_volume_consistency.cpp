@@ -81,7 +81,7 @@ TEST(VolumeConsistency, KernelSumDoesNotChangeUnderUniaxialCompression) {
   EXPECT_LT(s0, 1.05);
 }
 
-// G finds a free surface (kFullSupport); the support is full only where no particle within it is
+// G finds a free surface (kFreeSurface); the support is full only where no particle within it is
 // at the surface: from the third layer in (the support 2h = 2.4 spacings).
 TEST(VolumeConsistency, SupportMeasureFindsTheFreeSurface) {
   ParticleStore ps;
@@ -90,8 +90,8 @@ TEST(VolumeConsistency, SupportMeasureFindsTheFreeSurface) {
   std::vector<std::uint8_t> full;
   sums(ps, S, G, &full);
   EXPECT_LT(G[at(0, 0, 0)], 1e-12);
-  EXPECT_GT(G[at(kHalf, 0, 0)], kFullSupport);      // a face
-  EXPECT_LT(G[at(kHalf - 1, 0, 0)], kFullSupport);  // one layer in (0.01)
+  EXPECT_GT(G[at(kHalf, 0, 0)], kFreeSurface);      // a face
+  EXPECT_LT(G[at(kHalf - 1, 0, 0)], kFreeSurface);  // one layer in (0.01)
   EXPECT_LT(S[at(kHalf, 0, 0)], 0.9 * S[at(0, 0, 0)]);
   EXPECT_EQ(full[at(kHalf, 0, 0)], 0);
   EXPECT_EQ(full[at(kHalf - 1, 0, 0)], 0);

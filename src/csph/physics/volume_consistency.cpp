@@ -58,13 +58,13 @@ void mark_full_support(const ParticleStore& ps, const NeighborList& nl,
   const auto h = ps[F::smoothing_length];
   const auto G = ps[F::support_measure];
   full.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) full[i] = G[i] < kFullSupport ? 1 : 0;
+  for (std::size_t i = 0; i < n; ++i) full[i] = G[i] < kFreeSurface ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i)
     for (std::int64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
       const auto j = static_cast<std::size_t>(nl.index[static_cast<std::size_t>(k)]);
       if (norm(x[j] - x[i]) >= kernels::kSupport * 0.5 * (h[i] + h[j])) continue;
-      if (!(G[j] < kFullSupport)) full[i] = 0;
-      if (j < n && !(G[i] < kFullSupport)) full[j] = 0;
+      if (!(G[j] < kFreeSurface)) full[i] = 0;
+      if (j < n && !(G[i] < kFreeSurface)) full[j] = 0;
     }
 }
 

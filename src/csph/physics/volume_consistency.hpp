@@ -14,6 +14,7 @@
 // first time its support was full):
 //   rho_i <- rho_i (S_i / S_i^0)^theta_i,   theta_i = min(1, alpha dt c_i / h_i).          (E113b)
 // Mass, momentum and specific energy are untouched, so the conservation figures are too.
+// Simulation::step leaves out the materials with a strength model (E113: the Taylor bar).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -24,13 +25,13 @@
 
 namespace csph {
 
-// A particle is at a free surface where G >= kFullSupport. On a cubic lattice with the Wendland
+// A particle is at a free surface where G >= kFreeSurface. On a cubic lattice with the Wendland
 // kernel at h_factor 1.2 a flat free surface gives 0.58, the layer below it 0.01, the interior 0;
 // the particles at the front of the planar detonation reach about 0.1 (the volume jumps there).
 // The support of a particle is full where neither it nor any particle within its support is at a
 // free surface (E113): the layers below a surface see its particles, and their S follows the
 // surface's motion.
-inline constexpr double kFullSupport = 0.3;
+inline constexpr double kFreeSurface = 0.3;
 
 // S_i (E113a) of the owned particles into S, G_i into F::support_measure (owned rows), over the
 // half neighbour list (owned + ghosts with current position, smoothing length, mass and density),
@@ -39,7 +40,7 @@ void compute_kernel_sums(ParticleStore& ps, const NeighborList& nl, kernels::Ker
                          std::vector<double>& S);
 
 // full[i] = 1 where owned particle i and every particle within its support (owned or ghost; the
-// ghosts' F::support_measure copied from their sources) have G < kFullSupport.
+// ghosts' F::support_measure copied from their sources) have G < kFreeSurface.
 void mark_full_support(const ParticleStore& ps, const NeighborList& nl,
                        std::vector<std::uint8_t>& full);
 

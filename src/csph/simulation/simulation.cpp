@@ -167,6 +167,10 @@ void Simulation::step() {
     compute_kernel_sums(ps_, nl_, pair_opt_.kernel, vc_sum_);
     apply_halo({F::support_measure.index});
     mark_full_support(ps_, nl_, vc_full_);
+    for (std::size_t m = 0; m < materials_.size(); ++m)  // E113: materials without strength only
+      if (materials_[m]->strength() != nullptr)
+        std::fill(vc_full_.begin() + static_cast<std::ptrdiff_t>(ranges_[m].first),
+                  vc_full_.begin() + static_cast<std::ptrdiff_t>(ranges_[m].second), 0);
     relax_volume_consistency(ps_, vc_sum_, vc_full_, dt_, cfg_.run.volume_consistency);
     update_smoothing_length(ps_, int_opt_.h_factor);
   }
