@@ -97,6 +97,10 @@ void compare(const char* name, const std::vector<std::string>& sets = {}) {
 TEST(Compare, Sedov) {
   compare("sedov.toml");
 }
+// E113 with its halos of x, h, rho and of G: the distributed run keeps the serial one.
+TEST(Compare, SedovVolumeConsistency) {
+  compare("sedov.toml", {"run.volume_consistency=1"});
+}
 TEST(Compare, PlateImpactB4C) {
   compare("plate_impact_b4c_b.toml");
 }
