@@ -33,7 +33,7 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "verification"))
 import snap  # noqa: E402
-from verify import DECKS, crossing, run_cached, study_parser  # noqa: E402
+from verify import DECKS, crossing, run_cached, study_parser, study_runs  # noqa: E402
 from cases_explosive import cj_state, shell_means  # noqa: E402
 from det1d_ref import det1d, local_speed, window_speed  # noqa: E402
 
@@ -102,11 +102,9 @@ def main():
     ap.add_argument("--table", action="store_true",
                     help="print the front speed over D_CJ at fixed radii, every run and the 1-D reference")
     a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
     path = os.path.join(a.out, "results.json")
     res = {(r["dx"], r["L"]): r for r in (json.load(open(path)) if os.path.exists(path) else [])}
-    for dx in (float(s) for s in a.spacings.split(",") if s.strip()):
-        r = run(os.path.abspath(a.csph), a.out, dx, a.set, a.threads, a.edge_spacings)
+    for dx, r in study_runs(a, run, a.edge_spacings):
         res[(dx, r["L"])] = r
         json.dump(sorted(res.values(), key=lambda r: (r["dx"], r["L"])), open(path, "w"), indent=1)
         print(f"dx {dx:5g} mm, L {r['L']:g} mm, {r['particles']} particles, {r['steps']} steps: lit "

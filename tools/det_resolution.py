@@ -22,7 +22,7 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "verification"))
 import snap  # noqa: E402
-from verify import DECKS, run_cached, study_parser  # noqa: E402
+from verify import DECKS, run_cached, study_parser, study_runs  # noqa: E402
 from cases_explosive import cj_state, density_ratio, front_history, pressure_behind  # noqa: E402
 
 
@@ -54,10 +54,8 @@ def main():
     ap.add_argument("--extra", action="append", default=[],
                     help="OUT=LABEL: also plot the results.json of another --out (another scheme)")
     a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
     res = []
-    for dx in (float(s) for s in a.spacings.split(",")):
-        r = run(os.path.abspath(a.csph), a.out, dx, a.set, a.threads)
+    for dx, r in study_runs(a, run):
         res.append(r)
         print(f"dx {dx:5g} mm: D {r['D']:.4f} km/s ({100 * r['D_err']:+.2f} %), P behind {r['P']:.2f} GPa "
               f"({100 * r['P_err']:+.1f} %), peak {r['p_peak']:.1f}, rho/rho_layer {r['rho_ratio']:.3f}, "

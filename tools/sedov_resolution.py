@@ -50,10 +50,8 @@ def run(csph, out, dx, sets, threads):
 def main():
     ap = verify.study_parser(__doc__, "0.05,0.025")
     a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
     res = []
-    for dx in (float(v) for v in a.spacings.split(",")):
-        r = run(os.path.abspath(a.csph), a.out, dx, a.set, a.threads)
+    for dx, r in verify.study_runs(a, run):
         res.append(r)
         for q in r["times"]:
             print(f"dx {dx:g}, t = {q['t']:g}: density peak at {q['r_peak']:.4f} ({100 * (q['r_peak'] / q['R'] - 1):+.1f} %), "

@@ -137,9 +137,9 @@ def check_record(rep, o, name, keys=None):
 
 
 def case_shell(rep, csph, out, threads):
-    o = shell_case(rep, csph, out, threads, 2.0, 16.0, "shell_2mm")
-    o["failure_vs_detonation_front"] = [r for r in o["failure_vs_detonation_front"] if r[0] <= 12.0]
-    check_record(rep, o, "shell_2mm", EARLY_KEYS)
+    # The record's front rows end at 12 us; record_deviations compares the record's rows only.
+    check_record(rep, shell_case(rep, csph, out, threads, 2.0, 16.0, "shell_2mm"), "shell_2mm",
+                 EARLY_KEYS)
 
 
 def case_shell_1mm(rep, csph, out, threads):

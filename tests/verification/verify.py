@@ -165,6 +165,15 @@ def study_parser(doc, spacings):
     return ap
 
 
+def study_runs(a, run, *extra):
+    """The study tools' loop: for each spacing of --spacings, (dx, run(csph, out, dx, sets,
+    threads, *extra)), with OUT made first."""
+    os.makedirs(a.out, exist_ok=True)
+    csph = os.path.abspath(a.csph)
+    for dx in (float(s) for s in a.spacings.split(",") if s.strip()):
+        yield dx, run(csph, a.out, dx, a.set, a.threads, *extra)
+
+
 def read_deck(name):
     with open(os.path.join(DECKS, name), "rb") as f:
         return tomllib.load(f)

@@ -24,19 +24,18 @@ struct RunSpec {
   std::string reconstruction = "muscl";  // "muscl" | "none" (first order)
   bool kernel_correction = true;         // kernel-gradient correction of the pair terms (E37)
   std::string continuity = "riemann";    // "riemann" (u*, E30) | "mean" (E47) | "summation" (E80)
-  double volume_consistency =
-      0;                  // alpha of E113 (continuity density relaxed to the arrangement), 0: off
-  double h_factor = 1.2;  // h = h_factor * (m/rho)^(1/3)
-  double neighbor_skin = 0.1;    // Verlet skin, fraction of h
-  double dt_initial = 0;         // 0: from the CFL vote
-  double dt_max = 1e30;          // us
-  double dt_min = 0;             // us: a vote below it stops the run (E140)
-  double dt_growth = 1.25;       // dt_new <= dt_growth * dt_old
-  double density_change = 0.05;  // |drho/rho| per step <= this
-  long max_steps = 0;            // 0: no limit
-  int threads = 0;               // 0: OpenMP default
-  double escape_radius = 0;      // mm: particles beyond it are removed (E92), 0: off
-  Vec3 escape_center{};          // mm: centre of the escape sphere
+  double volume_consistency = 0;         // alpha of E113 (rho to the arrangement), 0: off
+  double h_factor = 1.2;                 // h = h_factor * (m/rho)^(1/3)
+  double neighbor_skin = 0.1;            // Verlet skin, fraction of h
+  double dt_initial = 0;                 // 0: from the CFL vote
+  double dt_max = 1e30;                  // us
+  double dt_min = 0;                     // us: a vote below it stops the run (E140)
+  double dt_growth = 1.25;               // dt_new <= dt_growth * dt_old
+  double density_change = 0.05;          // |drho/rho| per step <= this
+  long max_steps = 0;                    // 0: no limit
+  int threads = 0;                       // 0: OpenMP default
+  double escape_radius = 0;              // mm: particles beyond it are removed (E92), 0: off
+  Vec3 escape_center{};                  // mm: centre of the escape sphere
 };
 
 struct OutputSpec {

@@ -70,8 +70,8 @@ void read_run(const Table& root, SimulationConfig& c) {
   r.reconstruction = t.choice("reconstruction", r.reconstruction, {"muscl", "none"});
   r.kernel_correction = t.boolean("kernel_correction", r.kernel_correction);
   r.continuity = t.choice("continuity", r.continuity, {"riemann", "mean", "summation"});
-  r.volume_consistency =
-      t.number("volume_consistency", r.volume_consistency, Range{0.0, 10.0});  // E113
+  r.volume_consistency = t.number("volume_consistency", r.volume_consistency,
+                                  Range{0.0, 3.0});  // E113: 10 is unstable
   if (r.volume_consistency > 0 && r.continuity == "summation")
     t.fail_at("volume_consistency",
               "must be 0 with run.continuity = \"summation\" (the density is the kernel sum "

@@ -86,7 +86,7 @@ inline constexpr FieldSpec table[] = {
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, plain, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, plain, "de/dt from the pair loop"},
   {"deviatoric_stress_rate", "GPa/us", sym6, rate,  on_demand, false, false, plain, "Jaumann rate dS/dt of the deviatoric stress (strength models)"},
-  {"support_measure",     "1",      f64,  scratch, on_demand, true,  false, plain, "volume consistency (E113): G = h |sum_j V_j grad_i W_ij|, the first moment of the kernel support; >= 0.1 at a free surface"},
+  {"support_measure",     "1",      f64,  scratch, on_demand, true,  false, plain, "volume consistency (E113): G = h |sum_j V_j grad_i W_ij|, the first moment of the kernel support; >= 0.3 at a free surface (kFreeSurface)"},
   {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, plain, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
   {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, plain, "corrected SPH gradient of p (reconstruction)"},
   {"strain_rate",         "1/us",   sym6, carried, always,    true,  false, plain, "sym(grad v), corrected SPH gradient (reconstruction, strength); the strength models' predicted-state returns read the last evaluation's (E66, E100)"},

@@ -163,16 +163,7 @@ void Simulation::step() {
   });
   if (cfg_.run.volume_consistency > 0) {  // E113: rho^{n+1} relaxed to the arrangement at x^{n+1}
     PhaseTimer::Scope s(timer_, ph_grad_);
-    apply_halo({F::position.index, F::smoothing_length.index, F::density.index});
-    compute_kernel_sums(ps_, nl_, pair_opt_.kernel, vc_sum_);
-    apply_halo({F::support_measure.index});
-    mark_full_support(ps_, nl_, vc_full_);
-    for (std::size_t m = 0; m < materials_.size(); ++m)  // E113: materials without strength only
-      if (materials_[m]->strength() != nullptr)
-        std::fill(vc_full_.begin() + static_cast<std::ptrdiff_t>(ranges_[m].first),
-                  vc_full_.begin() + static_cast<std::ptrdiff_t>(ranges_[m].second), 0);
-    relax_volume_consistency(ps_, vc_sum_, vc_full_, dt_, cfg_.run.volume_consistency);
-    update_smoothing_length(ps_, int_opt_.h_factor);
+    volume_consistency();
   }
   if (has_reactive_) {
     PhaseTimer::Scope s(timer_, ph_he_);
@@ -233,6 +224,20 @@ void Simulation::update_materials() {
     const auto [b, e] = ranges_[m];
     if (e > b) materials_[m]->update(ps_, b, e);
   }
+}
+
+// E113 on the owned particles of the materials without a strength model.
+void Simulation::volume_consistency() {
+  apply_halo({F::position.index, F::smoothing_length.index, F::density.index});
+  compute_kernel_sums(ps_, nl_, pair_opt_.kernel, vc_sum_);
+  apply_halo({F::support_measure.index});
+  mark_full_support(ps_, nl_, vc_full_);
+  for (std::size_t m = 0; m < materials_.size(); ++m)
+    if (materials_[m]->strength() != nullptr)
+      std::fill(vc_full_.begin() + static_cast<std::ptrdiff_t>(ranges_[m].first),
+                vc_full_.begin() + static_cast<std::ptrdiff_t>(ranges_[m].second), 0);
+  relax_volume_consistency(ps_, vc_sum_, vc_full_, dt_, cfg_.run.volume_consistency);
+  update_smoothing_length(ps_, int_opt_.h_factor);
 }
 
 bool Simulation::needs_rebuild() const {

@@ -87,9 +87,10 @@ class Simulation {
   void build_list();                   // material ranges, ghosts, neighbour list (no wrap, no sort)
   bool restore_list();  // restart: the last rebuild's list from the stored build state
   bool needs_rebuild() const;
-  void find_ranges();       // ranges_ from the material order of the owned particles
-  void update_materials();  // EOS (and later strength) per material range
-  void evaluate_rates();    // materials + halo + pair loop at the current state
+  void find_ranges();         // ranges_ from the material order of the owned particles
+  void volume_consistency();  // E113 at the end of the step
+  void update_materials();    // EOS (and later strength) per material range
+  void evaluate_rates();      // materials + halo + pair loop at the current state
   void check_state() const;
   // distributed.cpp. Runs f; under MPI every rank then learns the first rank's RuntimeFailure (or
   // other exception) and all throw it, so that no rank waits in a collective for a failed one.
