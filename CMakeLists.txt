@@ -85,6 +85,9 @@ target_link_libraries(csph PRIVATE csph_simulation CLI11::CLI11)
 # An independent 1-D Lagrangian reference for the detonation (tools/det1d.cpp; E110).
 add_executable(csph_det1d tools/det1d.cpp)
 target_link_libraries(csph_det1d PRIVATE csph_materials)
+# An independent 1-D Lagrangian reference for an imploding inert shell (tools/shell1d.cpp; E114).
+add_executable(csph_shell1d tools/shell1d.cpp)
+target_link_libraries(csph_shell1d PRIVATE csph_materials)
 
 enable_testing()
 add_subdirectory(tests)

@@ -39,7 +39,8 @@ for _k, (_l, _s) in CANDIDATES.items():
 
 CASES = ["sod", "noh", "sedov", "flyer", "elastic_wave", "elastic_plastic", "plate_oscillation",
          "plate_impact_b4c", "he_planar", "he_planar_programmed", "he_shock_initiation",
-         "he_curved_programmed", "isotropy", "he_spherical", "shell", "he_inert_shock"]
+         "he_curved_programmed", "isotropy", "he_spherical", "shell", "he_inert_shock", "pb_implosion",
+         "pb_implosion_thick"]
 
 # The criterion shown in a cell (substring of its name), where the case has several.
 HEADLINE = {
@@ -48,7 +49,8 @@ HEADLINE = {
     "elastic_plastic": "precursor sigma_x", "plate_oscillation": "period",
     "plate_impact_b4c": "rms", "he_planar": "D", "he_planar_programmed": "D",
     "he_spherical": "front speed", "he_curved_programmed": "arrival", "isotropy": "relaxed",
-    "shell": "arrival", "he_inert_shock": "v = 2 km/s: p",
+    "shell": "arrival", "he_inert_shock": "v = 2 km/s: p", "pb_implosion": "rms offset",
+    "pb_implosion_thick": "rms offset",
 }
 
 
@@ -84,8 +86,9 @@ def cell(out, cand, case):
     fails = [r for r in crit if r["result"] == "FAIL"]
     if res.get("error"):
         return "FAIL (run stopped)"
-    if fails:
-        return "FAIL: " + "; ".join(f"{r['name'].split(':')[-1].strip()[:28]} {rel(r)}" for r in fails[:2])
+    if fails:  # a "|" in a criterion's name would split the markdown cell
+        return "FAIL: " + "; ".join(f"{r['name'].split(':')[-1].strip()[:28]} {rel(r)}"
+                                    for r in fails[:2]).replace("|", "\\|")
     key = HEADLINE.get(case, "")
     head = next((r for r in crit if key and key in r["name"] and "error" not in r["name"]), None)
     return "PASS" + (f" ({rel(head)})" if head else "")

@@ -31,12 +31,16 @@ list(APPEND CSPH_VERIFICATION_CASES he_planar_programmed he_curved_programmed
 
 # Packing and the shell (issue 9): tests/verification/cases_packing.py, cases_shell.py
 list(APPEND CSPH_VERIFICATION_CASES isotropy shell shell_1mm)
+# Imploding lead shells against the 1-D Lagrangian reference csph_shell1d (tools/shell1d.cpp, E114):
+# tests/verification/cases_implosion.py, about 25 s each. pb_implosion (the paper's thin shell)
+# is a known failure below: from 12 us its particles converge without the 1-D pressure.
+list(APPEND CSPH_VERIFICATION_CASES pb_implosion pb_implosion_thick)
 
 # Cases that do not reach their targets yet (docs/verification.md gives the numbers). They keep
 # their criteria unchanged but carry the label "known_failure" instead of "verification", and
 # scripts/test.sh leaves them out until the physics is fixed: `ctest -L known_failure` runs them.
 set(CSPH_KNOWN_FAILURES sod noh he_planar he_planar_mean he_planar_programmed he_spherical
-    he_curved_ig he_inert_shock)
+    he_curved_ig he_inert_shock pb_implosion)
 # Cases beyond the 2-minute budget (label "long", not in CI): taylor_bar (two 3-D runs, about
 # 5 min CPU on one thread), he_curved_ig (about 4 minutes of CPU, and a known failure),
 # he_curved_programmed_spacings (the curved layer at 1.5, 0.5 and 0.2 mm, the last 1.3e5

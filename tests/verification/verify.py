@@ -591,7 +591,7 @@ CASES = {"sod": case_sod, "sod_summation": case_sod_summation, "noh": case_noh, 
 # helpers above through `import verify`.
 sys.modules.setdefault("verify", sys.modules[__name__])
 for _mod in ("cases_solids", "cases_b4c", "cases_explosive", "cases_burn", "cases_packing",
-             "cases_shell"):
+             "cases_shell", "cases_implosion"):
     try:
         CASES.update(__import__(_mod).CASES)
     except ModuleNotFoundError as _ex:
