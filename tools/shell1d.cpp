@@ -1,6 +1,6 @@
 // csph_shell1d: an independent 1-D reference for an imploding inert spherical shell (a hollow
 // Mie-Grueneisen shell with a uniform inward velocity and free inner and outer surfaces; the
-// verification case `pb_shell_implosion`, docs/verification.md; scheme E114).
+// verification cases `pb_implosion` and `pb_implosion_thick`, docs/verification.md; E114).
 //
 // Not csph's scheme: the Lagrangian scheme of tools/det1d.cpp (E111: velocities on the nodes,
 // the state in the cells, a quadratic and a linear artificial viscosity, a predictor-corrector

@@ -55,6 +55,9 @@ def shell1d(csph, rep, lead, inner, outer, v0, t_end, out_every):
         sel = rows[:, 0] == t
         prof[float(t)] = (rows[sel, 1], rows[sel, 2], rows[sel, 3], rows[sel, 4])
     failed = max(float(r[6]) for r in summary)
+    rep.check("1-D reference: largest total energy error over the initial kinetic energy (E111c)",
+              max(abs(float(r[7])) for r in summary), 0.0, "<= 1e-12",
+              max(abs(float(r[7])) for r in summary) <= 1e-12)
     return prof, failed
 
 
@@ -77,7 +80,9 @@ def implosion(rep, csph, out, threads, deck_name, case, sets=()):
     third = np.empty(r0.size, int)
     third[np.argsort(r0, kind="stable")] = np.arange(r0.size) * 3 // r0.size
     names = ("inner third", "mid third", "outer third")
-    hist = []  # t, mean delta per third, rms delta, mean r per third (3-D, 1-D)
+    # Rows: t; mean delta of each third; rms delta; mean radius of each third, csph then 1-D; mean
+    # pressure of each third, csph then 1-D.
+    hist = []
     last = None
     for p in paths[1:]:
         s = snap.load(p)
@@ -86,6 +91,8 @@ def implosion(rep, csph, out, threads, deck_name, case, sets=()):
         if abs(tk - t) > 1e-2:
             continue
         o = np.argsort(s["id"])
+        if not np.array_equal(s["id"][o], s0["id"][o0]):
+            raise RuntimeError(f"{p}: not the particles of the first snapshot (the comparison needs every one)")
         r = np.linalg.norm(s["position"], axis=1)[o]
         rq0, rq, rhoq, pq = prof[tk]
         ref = np.interp(r0, rq0, rq)

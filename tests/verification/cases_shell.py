@@ -67,6 +67,13 @@ def shell_case(rep, csph, out, threads, spacing, t_end, name):
             v = b["interface_layer_rms_spacings"]
             rep.check(f"{b['material']}: interface layer rms offset from dx/2 (spacings, E84)", v,
                       0.0, "<= 0.1", v <= 0.1)
+    # Run health (E105): reported, not judged. The lead's particles crowd in the convergence
+    # (docs/validation.md; the known failure pb_implosion has the cause in a case with an answer).
+    h = summ.get("health", {})
+    rep.info(f"{name}: closest pair / local spacing (summary.json health)",
+             h.get("closest_pair_over_spacing", float("nan")), 0.5, "the taylor_bar criterion; not one here")
+    for mat, e in sorted(h.get("min_specific_energy", {}).items()):
+        rep.info(f"{name}: lowest specific energy of {mat} (MJ/kg)", e)
     o = analyse(rep, csph, rdir)
     for where in ("equator", "rear_pole"):
         rep.rel(f"detonation arrival at the {where.replace('_', ' ')} (us) vs geodesic / D_CJ",
