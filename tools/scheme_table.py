@@ -31,11 +31,17 @@ CANDIDATES = {
     "I": ("mean, cubic spline, h 1.2", ["run.continuity=mean", "run.kernel=cubic_spline", "run.h_factor=1.2"]),
     "J": ("riemann + volume consistency 1, Wendland C2, h 1.2",
           ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=1.2", "run.volume_consistency=1"]),
+    "K": ("riemann + own continuity gradient, Wendland C2, h 1.2",
+          ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=1.2", "run.continuity_gradient=own"]),
+    "L": ("riemann + own continuity gradient, Wendland C2, h 2.0",
+          ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=2.0", "run.continuity_gradient=own"]),
 }
 for _k, (_l, _s) in CANDIDATES.items():
     _s += ["run.reconstruction=muscl", "run.riemann=dukowicz"]
     if not any(s.startswith("run.volume_consistency=") for s in _s):
         _s.append("run.volume_consistency=0")
+    if not any(s.startswith("run.continuity_gradient=") for s in _s):
+        _s.append("run.continuity_gradient=pair")
 
 CASES = ["sod", "noh", "sedov", "flyer", "elastic_wave", "elastic_plastic", "plate_oscillation",
          "plate_impact_b4c", "he_planar", "he_planar_programmed", "he_shock_initiation",

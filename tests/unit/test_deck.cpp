@@ -433,6 +433,19 @@ TEST(Deck, VolumeConsistency) {
   expect_error(kBase, {"run.volume_consistency"}, {"run.volume_consistency=-1"});
 }
 
+TEST(Deck, ContinuityGradient) {
+  EXPECT_EQ(parse_deck(kBase, "test.toml").run.continuity_gradient, "pair");
+  const SimulationConfig c = parse_deck(kBase, "test.toml", {"run.continuity_gradient=\"own\""});
+  EXPECT_EQ(c.run.continuity_gradient, "own");
+  EXPECT_EQ(parse_deck(c.resolved_toml, "again.toml").run.continuity_gradient, "own");
+  // Without the kernel-gradient correction it has nothing to act on: allowed (a sweep may set it).
+  EXPECT_NO_THROW(parse_deck(kBase, "test.toml",
+                             {"run.continuity_gradient=\"own\"", "run.kernel_correction=false"}));
+  expect_error(kBase, {"run.continuity_gradient", "summation"},
+               {"run.continuity_gradient=\"own\"", "run.continuity=\"summation\""});
+  expect_error(kBase, {"run.continuity_gradient"}, {"run.continuity_gradient=\"mine\""});
+}
+
 // A denormal component: scaled by the largest component, not by its overflowing reciprocal.
 TEST(Deck, DenormalUnitVector) {
   const std::string d = with(kBase, "spacing = 0.1",

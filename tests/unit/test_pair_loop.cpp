@@ -123,6 +123,55 @@ TEST(PairLoop, UniformExpansionOnLatticeGivesMinusRhoDivV) {
 
 // With the kernel-gradient correction the continuity rate is exact for a linear velocity field
 // even on an anisotropic lattice (layers compressed 2.5x along x, as behind a planar shock).
+// E37b: at a free surface the pair direction (M_i^-1 + M_j^-1)/2 is not the particle's own
+// corrected gradient, so the continuity misses a linear field's divergence there; with each
+// side's own M^-1 (run.continuity_gradient = "own") it is exact.
+TEST(PairLoop, OwnContinuityGradientIsExactAtAFreeSurface) {
+  ParticleStore ps;
+  const int n = 9;  // a cubic block; the particle at the centre of the x = 0 face is one-sided
+  const double dx = 0.1, alpha = 0.01;
+  ps.resize_owned(static_cast<std::size_t>(n * n * n));
+  std::size_t i = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c, ++i) {
+        const Vec3 x{a * dx, b * dx, c * dx};
+        ps[F::position][i] = x;
+        ps[F::velocity][i] = Vec3{0.0, -alpha * x.y, -alpha * x.z};  // div v = -2 alpha
+        ps[F::mass][i] = dx * dx * dx;
+        ps[F::density][i] = 1.0;
+        ps[F::pressure][i] = 2.0;
+        ps[F::sound_speed][i] = 1.0;
+        ps[F::hugoniot_slope][i] = 1.2;
+        ps[F::pressure_floor][i] = 0.0;
+        ps[F::smoothing_length][i] = 1.2 * dx;
+      }
+  std::vector<double> r(ps.size(), ps[F::smoothing_length][0]);
+  NeighborList nl;
+  build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
+  PairWorkspace ws;
+  compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
+  const std::size_t face = static_cast<std::size_t>((0 * n + 4) * n + 4);
+  const std::size_t inner = static_cast<std::size_t>((4 * n + 4) * n + 4);
+  PairOptions opt;
+  opt.correct = true;
+  compute_pair_rates(ps, nl, opt, ws);
+  const double pair_face = ps[F::density_rate][face];
+  EXPECT_NEAR(ps[F::density_rate][inner], 2.0 * alpha, 1e-9);  // full support: exact either way
+  EXPECT_GT(std::abs(pair_face - 2.0 * alpha), 0.01 * 2.0 * alpha);  // measured: 2.3 % off
+  opt.own_continuity_gradient = true;
+  compute_pair_rates(ps, nl, opt, ws);
+  EXPECT_NEAR(ps[F::density_rate][face], 2.0 * alpha, 1e-9);
+  EXPECT_NEAR(ps[F::density_rate][inner], 2.0 * alpha, 1e-9);
+  // Momentum and energy keep the pair direction: the same rates as with "pair".
+  const Vec3 a_own = ps[F::acceleration][face];
+  const double e_own = ps[F::energy_rate][face];
+  opt.own_continuity_gradient = false;
+  compute_pair_rates(ps, nl, opt, ws);
+  EXPECT_EQ(a_own.x, ps[F::acceleration][face].x);
+  EXPECT_EQ(e_own, ps[F::energy_rate][face]);
+}
+
 TEST(PairLoop, CorrectedContinuityIsExactOnAnisotropicLattice) {
   ParticleStore ps;
   const int nx = 24, n = 8;  // interior particles and their neighbours have full support

@@ -36,6 +36,8 @@ struct RunSpec {
   int threads = 0;                       // 0: OpenMP default
   double escape_radius = 0;              // mm: particles beyond it are removed (E92), 0: off
   Vec3 escape_center{};                  // mm: centre of the escape sphere
+  // The continuity's pair direction: "pair" (M_i^-1 + M_j^-1)/2 (E37) | "own" M_i^-1 (E37b).
+  std::string continuity_gradient = "pair";
 };
 
 struct OutputSpec {

@@ -57,11 +57,16 @@ void read_model(const Table& root, SimulationConfig& c) {
 constexpr double kMaxStepsAtFloor = 1e10;
 
 void read_run(const Table& root, SimulationConfig& c) {
-  const Table t =
-      root.table("run", {"t_end", "cfl", "kernel", "riemann", "reconstruction", "kernel_correction",
-                         "continuity", "volume_consistency", "h_factor", "neighbor_skin",
-                         "dt_initial", "dt_max", "dt_min", "dt_growth", "density_change",
-                         "max_steps", "threads", "escape_radius", "escape_center"});
+  const Table t = root.table("run", {"t_end",          "cfl",
+                                     "kernel",         "riemann",
+                                     "reconstruction", "kernel_correction",
+                                     "continuity",     "volume_consistency",
+                                     "h_factor",       "neighbor_skin",
+                                     "dt_initial",     "dt_max",
+                                     "dt_min",         "dt_growth",
+                                     "density_change", "max_steps",
+                                     "threads",        "escape_radius",
+                                     "escape_center",  "continuity_gradient"});
   RunSpec& r = c.run;
   r.t_end = t.number("t_end", kPositive);
   r.cfl = t.number("cfl", r.cfl, Range{0.0, 1.0, true, false});
@@ -70,6 +75,11 @@ void read_run(const Table& root, SimulationConfig& c) {
   r.reconstruction = t.choice("reconstruction", r.reconstruction, {"muscl", "none"});
   r.kernel_correction = t.boolean("kernel_correction", r.kernel_correction);
   r.continuity = t.choice("continuity", r.continuity, {"riemann", "mean", "summation"});
+  r.continuity_gradient =
+      t.choice("continuity_gradient", r.continuity_gradient, {"pair", "own"});  // E37b
+  if (r.continuity_gradient == "own" && r.continuity == "summation")
+    t.fail_at("continuity_gradient",
+              "\"own\" needs a continuity equation (not run.continuity = \"summation\")");
   r.volume_consistency = t.number("volume_consistency", r.volume_consistency,
                                   Range{0.0, 3.0});  // E113: 10 is unstable
   if (r.volume_consistency > 0 && r.continuity == "summation")

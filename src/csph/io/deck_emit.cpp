@@ -58,6 +58,8 @@ std::string emit_resolved(const SimulationConfig& c) {
      "pair gradients with (M_i^-1 + M_j^-1)/2");
   kv(o, "continuity", toml_quote(r.continuity),
      "riemann: u* (E30); mean: pair-mean velocity (E47); summation: sum m W (E80)");
+  kv(o, "continuity_gradient", toml_quote(r.continuity_gradient),
+     "pair: (M_i^-1 + M_j^-1)/2 (E37); own: each side's M^-1 in the continuity only (E37b)");
   kv(o, "volume_consistency", num(r.volume_consistency),
      "alpha of E113: continuity density relaxed to the particle arrangement, 0: off");
   kv(o, "h_factor", num(r.h_factor));

@@ -28,6 +28,9 @@ struct PairOptions {
   // solid branch (E54-E57): needs deviatoric_stress, strain_rate and spin (gradients.hpp).
   std::vector<double> shear_modulus;
   bool mean_continuity = false;  // continuity with the pair-mean velocity instead of u* (E47)
+  // Continuity of fluid pairs with each side's own M^-1 e instead of the pair's G (E37b; acts only
+  // with `correct`). The momentum and energy terms keep G, so conservation is unchanged.
+  bool own_continuity_gradient = false;
 };
 
 struct PairStats {

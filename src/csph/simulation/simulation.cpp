@@ -30,6 +30,7 @@ Simulation::Simulation(SimulationConfig cfg, par::Comm comm) : cfg_(std::move(cf
   pair_opt_.reconstruct = cfg_.run.reconstruction == "muscl";
   pair_opt_.correct = cfg_.run.kernel_correction;
   pair_opt_.mean_continuity = cfg_.run.continuity == "mean";
+  pair_opt_.own_continuity_gradient = cfg_.run.continuity_gradient == "own";
   summation_density_ = cfg_.run.continuity == "summation";  // E80
   int_opt_ = {cfg_.run.cfl, cfg_.run.h_factor, cfg_.run.dt_max, cfg_.run.dt_growth,
               cfg_.run.density_change};
