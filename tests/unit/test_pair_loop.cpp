@@ -121,8 +121,6 @@ TEST(PairLoop, UniformExpansionOnLatticeGivesMinusRhoDivV) {
   EXPECT_NEAR(ps[F::energy_rate][mid], 2.0 * ps[F::density_rate][mid], 1e-3 * 6 * alpha);
 }
 
-// With the kernel-gradient correction the continuity rate is exact for a linear velocity field
-// even on an anisotropic lattice (layers compressed 2.5x along x, as behind a planar shock).
 // E37b: at a free surface the pair direction (M_i^-1 + M_j^-1)/2 is not the particle's own
 // corrected gradient, so the continuity misses a linear field's divergence there; with each
 // side's own M^-1 (run.continuity_gradient = "own") it is exact.
@@ -172,6 +170,8 @@ TEST(PairLoop, OwnContinuityGradientIsExactAtAFreeSurface) {
   EXPECT_EQ(e_own, ps[F::energy_rate][face]);
 }
 
+// With the kernel-gradient correction the continuity rate is exact for a linear velocity field
+// even on an anisotropic lattice (layers compressed 2.5x along x, as behind a planar shock).
 TEST(PairLoop, CorrectedContinuityIsExactOnAnisotropicLattice) {
   ParticleStore ps;
   const int nx = 24, n = 8;  // interior particles and their neighbours have full support
