@@ -8,12 +8,12 @@ namespace csph::sweep {
 
 struct Options {
   std::string deck;
-  std::string out;                 // parent directory of the runs (default runs/<deck>_sweep)
-  std::vector<std::string> vary;   // "key.path=V1,V2,..."
-  std::vector<std::string> sets;   // --set applied to every run
-  int jobs = 1;                    // runs at a time
-  int threads = 0;                 // OpenMP threads per run (0: cores / jobs)
-  std::string exe;                 // the csph executable to start
+  std::string out;                // parent directory of the runs (default runs/<deck>_sweep)
+  std::vector<std::string> vary;  // "key.path=V1,V2,..."
+  std::vector<std::string> sets;  // --set applied to every run
+  int jobs = 1;                   // runs at a time
+  int threads = 0;                // OpenMP threads per run (0: cores / jobs)
+  std::string exe;                // the csph executable to start
 };
 
 // One value list of --vary: the key and its values, split at top-level commas (a value may be a

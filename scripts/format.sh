@@ -4,7 +4,7 @@
 #   scripts/format.sh --check  list unformatted files and exit 1 if there are any (scripts/test.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'apps/*.cpp' 'tests/*.cpp' 'tests/*.hpp' \
+mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'apps/*.cpp' 'apps/*.hpp' 'tests/*.cpp' 'tests/*.hpp' \
                                   'benchmarks/*.cpp' 'tools/*.cpp')
 if [[ "${1:-}" == "--check" ]]; then
   bad=0
