@@ -20,7 +20,6 @@ import os
 import sys
 import tomllib
 
-import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -60,16 +59,11 @@ def main():
         deck = tomllib.load(f)
     if deck["run"].get("kernel", "wendland_c2") != "wendland_c2":
         sys.exit("continuity_check.py: only the Wendland C2 kernel")
-    paths = snap.snapshots(a.run)
-    times = [h5py.File(p, "r").attrs["time"] for p in paths]
-    if a.times:
-        paths = [paths[int(np.argmin(np.abs(np.array(times) - float(t))))] for t in a.times.split(",")]
-    for p in paths:
+    mat = snap.material_id(a.run, a.material)
+    for p in snap.nearest(a.run, a.times.split(",") if a.times else None):
         s = snap.load(p)
-        with h5py.File(p, "r") as f:
-            names = [n.decode() if isinstance(n, bytes) else str(n) for n in f["materials"]["names"][()]]
         x, V, h = s["position"], s["mass"] / s["density"], s["smoothing_length"]
-        mine = np.where(s["material"] == names.index(a.material))[0]
+        mine = np.where(s["material"] == mat)[0]
         R = float(np.median(np.linalg.norm(x[mine], axis=1)))
 
         def field(y):

@@ -17,7 +17,6 @@ import os
 import sys
 import tomllib
 
-import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -62,15 +61,10 @@ def main():
     a = ap.parse_args()
     with open(os.path.join(a.run, "used_deck.toml"), "rb") as f:
         deck = tomllib.load(f)
-    paths = snap.snapshots(a.run)
-    times = [h5py.File(p, "r").attrs["time"] for p in paths]
-    if a.times:
-        paths = [paths[int(np.argmin(np.abs(np.array(times) - float(t))))] for t in a.times.split(",")]
-    for p in paths:
+    mat = snap.material_id(a.run, a.material)
+    for p in snap.nearest(a.run, a.times.split(",") if a.times else None):
         s = snap.load(p)
-        with h5py.File(p, "r") as f:
-            names = [n.decode() if isinstance(n, bytes) else str(n) for n in f["materials"]["names"][()]]
-        mine = np.where(s["material"] == names.index(a.material))[0]
+        mine = np.where(s["material"] == mat)[0]
         x, V, h = s["position"], s["mass"] / s["density"], s["smoothing_length"]
         imgs = images(x, deck.get("boundaries", []))
         X, VV, HH = np.vstack(imgs), np.tile(V, len(imgs)), np.tile(h, len(imgs))

@@ -154,13 +154,6 @@ def taylor_wave(cj):
     return xi, p[:j + 1], np.maximum(u[:j + 1], 0)
 
 
-def material_id(rdir, name):
-    import h5py
-    with h5py.File(snap.snapshots(rdir)[0], "r") as f:
-        names = [n.decode() if isinstance(n, bytes) else str(n) for n in f["materials"]["names"][()]]
-    return names.index(name)
-
-
 def he_share(summary):
     ph = summary["phase_seconds"]
     step = sum(v for k, v in ph.items() if k != "output")
@@ -349,7 +342,7 @@ def case_he_shock_initiation(rep, csph, out, threads):
     for v in FLYER_SPEEDS:
         name = f"he_si_v{v:g}"
         rdir, summ = run_csph(rep, csph, deck, out, name, (f"bodies.0.velocity=[{v},0,0]",), threads)
-        hid = material_id(rdir, d["bodies"][1]["material"])
+        hid = snap.material_id(rdir, d["bodies"][1]["material"])
         p_in, u_in = input_pressure(v)
         ts, xs, pm = [], [], []
         run = float("nan")

@@ -31,6 +31,22 @@ def at_time(run_dir, t, tol=1e-9):
     raise KeyError(f"no snapshot at t = {t} in {run_dir}")
 
 
+def nearest(run_dir, times):
+    """The snapshot paths nearest to each of `times` (us), in that order; all of them if None."""
+    paths = snapshots(run_dir)
+    if times is None:
+        return paths
+    have = np.array([float(h5py.File(p, "r").attrs["time"]) for p in paths])
+    return [paths[int(np.argmin(np.abs(have - float(t))))] for t in times]
+
+
+def material_id(run_dir, name):
+    """The material index of `name` in the run's snapshots."""
+    with h5py.File(snapshots(run_dir)[0], "r") as f:
+        names = [n.decode() if isinstance(n, bytes) else str(n) for n in f["materials"]["names"][()]]
+    return names.index(name)
+
+
 def summary(run_dir):
     with open(os.path.join(run_dir, "summary.json")) as f:
         return json.load(f)

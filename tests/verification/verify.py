@@ -536,10 +536,7 @@ def case_flyer(rep, csph, out, threads):
     rdir, summ = run_csph(rep, csph, deck, out, "flyer", (), threads)
     s0 = snap.at_time(rdir, 0.0)
     p_init = float(np.linalg.norm((s0["mass"][:, None] * s0["velocity"]).sum(axis=0)))
-    import h5py
-    with h5py.File(snap.snapshots(rdir)[0], "r") as f:
-        names = [n.decode() if isinstance(n, bytes) else str(n) for n in f["materials"]["names"][()]]
-    tid = names.index(d["bodies"][1]["material"])
+    tid = snap.material_id(rdir, d["bodies"][1]["material"])
     k = int(round(1.0 / dx ** 2))
     for tt in (0.3, d["run"]["t_end"]):
         s = snap.at_time(rdir, tt)
