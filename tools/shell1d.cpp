@@ -2,9 +2,8 @@
 // Mie-Grueneisen shell with a uniform inward velocity and free inner and outer surfaces; the
 // verification cases `pb_implosion` and `pb_implosion_thick`, docs/verification.md; E114).
 //
-// Not csph's scheme: the Lagrangian scheme of tools/det1d.cpp (E111: velocities on the nodes,
-// the state in the cells, a quadratic and a linear artificial viscosity, a predictor-corrector
-// step with the compatible energy update) in spherical symmetry, with both ends free. It shares
+// Not csph's scheme: the Lagrangian scheme of E111 (tools/lagrange1d.hpp, shared with
+// tools/det1d.cpp) in spherical symmetry, with both ends free. It shares
 // only the point-wise physics of csph: the Mie-Grueneisen EOS (E1-E4, E90) and the tensile failure
 // rule (E63: a cell fails once p < -P_cav and then carries no tension). It answers one question:
 // where the shell's surfaces are, and what pressure it carries, when the 3-D particles converge.
@@ -26,6 +25,7 @@
 #include <vector>
 
 #include "csph/materials/eos/mie_gruneisen.hpp"
+#include "lagrange1d.hpp"
 
 namespace {
 
@@ -70,20 +70,8 @@ Options parse(int argc, char** argv) {
                                                   {"--q-lin", &o.q_lin},
                                                   {"--out-every", &o.out_every},
                                                   {"--profiles", &o.profiles}};
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (i + 1 >= argc) usage(("missing value after " + k).c_str());
-    const std::string v = argv[++i];
-    char* end = nullptr;
-    const double x = std::strtod(v.c_str(), &end);
-    if (!(end && *end == '\0' && std::isfinite(x)))
-      usage((k + ": not a finite number: " + v).c_str());
-    double* target = nullptr;
-    for (const auto& [name, field] : keys)
-      if (k == name) target = field;
-    if (!target) usage(("unknown option " + k).c_str());
-    *target = x;
-  }
+  csph::lagrange1d::parse_numbers(
+      argc, argv, keys, [](const std::string&, const std::string&) { return false; }, usage);
   if (!(o.inner > 0 && o.outer > o.inner + 4 * o.dx && o.dx > 0 && o.t_end > 0 && o.cfl > 0 &&
         o.cfl < 1 && o.rho0 > 0 && o.c0 > 0 && o.p_cav >= 0 && o.out_every > 0))
     usage("need 0 < inner, outer > inner + 4 dx, dx > 0, t_end > 0, 0 < cfl < 1, p_cav >= 0");
@@ -98,36 +86,35 @@ int main(int argc, char** argv) {
   eos.rho0 = o.rho0, eos.c0 = o.c0, eos.s = o.s, eos.gamma0 = o.gamma0, eos.q = o.q;
   const int n = static_cast<int>(std::lround((o.outer - o.inner) / o.dx));
   const double dr = (o.outer - o.inner) / n;
-  // Nodes 0..n (r, u), cells 0..n-1; volumes per unit solid angle, (b^3 - a^3)/3.
-  auto shell = [](double a, double b) { return (b * b * b - a * a * a) / 3.0; };
-  std::vector<double> r(n + 1), u(n + 1, -o.v0), m(n), v(n), E(n, 0.0), p(n), c(n), q(n, 0.0);
+  // The mesh (lagrange1d.hpp): spherical, both surfaces free, every node at -v0.
+  csph::lagrange1d::Mesh M;
+  M.program = "csph_shell1d";
+  M.spherical = true;
+  M.fixed_inner = false;
+  M.cfl = o.cfl, M.q_quad = o.q_quad, M.q_lin = o.q_lin;
+  M.r.resize(n + 1), M.u.assign(n + 1, -o.v0), M.m.resize(n), M.v.resize(n), M.E.assign(n, 0.0);
+  M.p.resize(n), M.c.resize(n), M.q.assign(n, 0.0);
   std::vector<char> failed(n, 0);
-  for (int i = 0; i <= n; ++i) r[i] = o.inner + i * dr;
+  for (int i = 0; i <= n; ++i) M.r[i] = o.inner + i * dr;
   for (int j = 0; j < n; ++j) {
-    m[j] = o.rho0 * shell(r[j], r[j + 1]);
-    v[j] = 1.0 / o.rho0;
+    M.m[j] = o.rho0 * M.shell_volume(M.r[j], M.r[j + 1]);
+    M.v[j] = 1.0 / o.rho0;
   }
-  // E63 on one cell: fails below -P_cav, then no tension.
+  // The cell state: the EOS, and E63 (fails below -P_cav, then no tension); the failure and c are
+  // stored at the end of the step only.
   auto state = [&](int j, double vv, double ee, bool commit) {
     const csph::EosResult s = eos.eval(1.0 / vv, ee);
     double pp = s.p;
     bool f = failed[j];
     if (o.p_cav > 0 && !f && pp < -o.p_cav) f = true;
     if (f && pp < 0) pp = 0;
-    if (commit) failed[j] = f, c[j] = s.c;
+    if (commit) failed[j] = f, M.c[j] = s.c;
     return pp;
   };
-  for (int j = 0; j < n; ++j) p[j] = state(j, v[j], E[j], true);
-  auto node_mass = [&](int i) { return 0.5 * ((i > 0 ? m[i - 1] : 0.0) + (i < n ? m[i] : 0.0)); };
-  auto total_energy = [&]() {
-    double e = 0.0;
-    for (int j = 0; j < n; ++j) e += m[j] * E[j];
-    for (int i = 0; i <= n; ++i) e += 0.5 * node_mass(i) * u[i] * u[i];
-    return e;
-  };
-  const double e0 = total_energy();
+  for (int j = 0; j < n; ++j) M.p[j] = state(j, M.v[j], M.E[j], true);
+  const double e0 = M.total_energy();
   double mass = 0.0;
-  for (double mj : m) mass += mj;
+  for (double mj : M.m) mass += mj;
   std::printf(
       "# csph_shell1d inner %g outer %g mm dx %g mm v0 %g km/s rho0 %g c0 %g s %g "
       "gamma0 %g q %g p_cav %g GPa\n",
@@ -138,94 +125,32 @@ int main(int argc, char** argv) {
   auto write_row = [&](double time) {
     double pmax = -1e300, pmin = 1e300, fm = 0.0;
     for (int j = 0; j < n; ++j) {
-      pmax = std::max(pmax, p[j]);
-      pmin = std::min(pmin, p[j]);
-      if (failed[j]) fm += m[j];
+      pmax = std::max(pmax, M.p[j]);
+      pmin = std::min(pmin, M.p[j]);
+      if (failed[j]) fm += M.m[j];
     }
-    std::printf("%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.3e\n", time, r[0], r[n],
-                mass / shell(r[0], r[n]), pmax, pmin, fm / mass, (total_energy() - e0) / e0);
+    std::printf("%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.3e\n", time, M.r[0], M.r[n],
+                mass / M.shell_volume(M.r[0], M.r[n]), pmax, pmin, fm / mass,
+                (M.total_energy() - e0) / e0);
     if (o.profiles > 0)
       for (int i = 0; i <= n; ++i)
-        std::printf("P,%.4f,%.6f,%.6f,%.5f,%.5f\n", time, o.inner + i * dr, r[i],
-                    1.0 / v[std::min(i, n - 1)], p[std::min(i, n - 1)]);
+        std::printf("P,%.4f,%.6f,%.6f,%.5f,%.5f\n", time, o.inner + i * dr, M.r[i],
+                    1.0 / M.v[std::min(i, n - 1)], M.p[std::min(i, n - 1)]);
   };
-  auto viscosity = [&](const std::vector<double>& uu, const std::vector<double>& vv,
-                       std::vector<double>& qq) {
-    for (int j = 0; j < n; ++j) {
-      const double du = uu[j + 1] - uu[j];
-      qq[j] = du < 0.0 ? (o.q_quad * du * du + o.q_lin * c[j] * (-du)) / vv[j] : 0.0;
-    }
-  };
-  // F_i = A_i (P_{i-1} - P_i), P = p + q, P = 0 beyond both free surfaces.
-  auto forces = [&](const std::vector<double>& rr, const std::vector<double>& pp,
-                    const std::vector<double>& qq, std::vector<double>& ff) {
-    for (int i = 0; i <= n; ++i) {
-      const double in = i > 0 ? pp[i - 1] + qq[i - 1] : 0.0;
-      const double out = i < n ? pp[i] + qq[i] : 0.0;
-      ff[i] = rr[i] * rr[i] * (in - out);
-    }
-  };
-  auto volume = [&](int j, const std::vector<double>& rr, double time) {
-    const double vol = shell(rr[j], rr[j + 1]) / m[j];
-    if (!(vol > 0.0) || !(rr[j] > 0.0)) {
-      std::fprintf(stderr, "csph_shell1d: cell %d inverted or at the centre at t = %g us\n", j,
-                   time);
-      std::exit(2);
-    }
-    return vol;
-  };
-  std::vector<double> r_new(n + 1), r_pred(n + 1), u1(n + 1), f0(n + 1), f1(n + 1), v1(n), p1(n),
-      q1(n);
   double t = 0.0, t_out = 0.0;
   long steps = 0;
   while (t < o.t_end) {
-    double dt = 1e30;
-    for (int j = 0; j < n; ++j)
-      dt = std::min(dt, o.cfl * (r[j + 1] - r[j]) /
-                            (c[j] + 2.0 * o.q_quad * std::abs(u[j + 1] - u[j]) + 1e-12));
-    dt = std::min(dt, o.t_end - t);
+    const double dt = std::min(M.time_step(), o.t_end - t);
     if (t >= t_out - 1e-12) {
       write_row(t);
       t_out += o.out_every;
     }
-    viscosity(u, v, q);
-    forces(r, p, q, f0);
-    for (int i = 0; i <= n; ++i) {
-      u1[i] = u[i] + dt * f0[i] / node_mass(i);
-      r_pred[i] = r[i] + 0.5 * dt * (u[i] + u1[i]);
-    }
-    for (int j = 0; j < n; ++j) {
-      const double ub_in = 0.5 * (u[j] + u1[j]), ub_out = 0.5 * (u[j + 1] + u1[j + 1]);
-      const double P = p[j] + q[j];
-      const double e1 = E[j] - dt * P * (r[j + 1] * r[j + 1] * ub_out - r[j] * r[j] * ub_in) / m[j];
-      v1[j] = volume(j, r_pred, t);
-      p1[j] = state(j, v1[j], e1, false);
-    }
-    viscosity(u1, v1, q1);
-    forces(r_pred, p1, q1, f1);
-    for (int i = 0; i <= n; ++i) {
-      u1[i] = u[i] + dt * 0.5 * (f0[i] + f1[i]) / node_mass(i);
-      r_new[i] = r[i] + 0.5 * dt * (u[i] + u1[i]);
-    }
-    for (int j = 0; j < n; ++j) {
-      const double ub_in = 0.5 * (u[j] + u1[j]), ub_out = 0.5 * (u[j + 1] + u1[j + 1]);
-      const double w_out = 0.5 * (r[j + 1] * r[j + 1] * (p[j] + q[j]) +
-                                  r_pred[j + 1] * r_pred[j + 1] * (p1[j] + q1[j]));
-      const double w_in =
-          0.5 * (r[j] * r[j] * (p[j] + q[j]) + r_pred[j] * r_pred[j] * (p1[j] + q1[j]));
-      E[j] -= dt * (w_out * ub_out - w_in * ub_in) / m[j];
-    }
-    for (int j = 0; j < n; ++j) {
-      v[j] = volume(j, r_new, t);
-      p[j] = state(j, v[j], E[j], true);
-    }
-    u.swap(u1);
-    r.swap(r_new);
+    csph::lagrange1d::step(M, dt, t, state);
     t += dt;
     ++steps;
   }
   write_row(t);
   std::fprintf(stderr, "csph_shell1d: %ld steps, %d cells, energy error %.3e of the initial\n",
-               steps, n, (total_energy() - e0) / e0);
+               steps, n, (M.total_energy() - e0) / e0);
   return 0;
 }
