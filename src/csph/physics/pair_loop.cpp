@@ -263,18 +263,17 @@ PairStats pair_rates(ParticleStore& ps, const NeighborList& nl, const PairOption
         const double wdi = Correct ? dot(vstar_i, G) : ul - st.u;
         const double wdj = Correct ? dot(vstar_j, G) : st.u - ur;
         // Continuity (E47): the Riemann u* (E30, E37) or the pair mean, v* -> (v_i + v_j)/2;
-        // with each side's own M^-1 e (E37b) instead of G if so chosen (fluid pairs only).
+        // along G, or along each side's own M^-1 e (E37b, fluid pairs).
         double cdi = wdi, cdj = wdj;
-        if (opt.mean_continuity) {
-          cdi = Correct ? 0.5 * dot(vi - vj, G) : 0.5 * (ul - ur);
-          cdj = cdi;
-        }
         if constexpr (Correct) {
-          if (opt.own_continuity_gradient) {
-            const Vec3 Gi = kci.dot(e), Gj = kc[j].dot(e);
-            cdi = opt.mean_continuity ? 0.5 * dot(vi - vj, Gi) : dot(vstar_i, Gi);
-            cdj = opt.mean_continuity ? 0.5 * dot(vi - vj, Gj) : dot(vstar_j, Gj);
-          }
+          const bool own = opt.own_continuity_gradient;
+          const Vec3 Gi = own ? kci.dot(e) : G, Gj = own ? kc[j].dot(e) : G;
+          if (opt.mean_continuity)
+            cdi = 0.5 * dot(vi - vj, Gi), cdj = 0.5 * dot(vi - vj, Gj);
+          else if (own)
+            cdi = dot(vstar_i, Gi), cdj = dot(vstar_j, Gj);
+        } else if (opt.mean_continuity) {
+          cdi = cdj = 0.5 * (ul - ur);
         }
         const double mj = m[j];
         bi[0] -= mj * fp * G.x;
