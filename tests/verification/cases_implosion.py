@@ -17,8 +17,9 @@ parameters and 5 micron cells; its surfaces move by less than 0.005 mm between 2
 cells. Every particle is compared with the 1-D mass element of the same initial radius (a
 Lagrangian label): delta_i(t) = |x_i(t)| - r_1D(|x_i(0)|, t). The particles are split into thirds by
 their initial radius. Criteria: at every snapshot (1 us apart) the mean delta of each third within
-one particle spacing, and the rms delta at t_end within one spacing. Reported: the median density
-over the 1-D density of the same mass element at t_end.
+one particle spacing, and the rms delta at t_end within one spacing. Reported: each third's median
+density over the 1-D density of the same mass element at t_end. OUT/history.csv has, per snapshot,
+each third's mean delta, radius and pressure (csph and 1-D) and that density ratio.
 """
 import os
 import tomllib
@@ -80,10 +81,12 @@ def implosion(rep, csph, out, threads, deck_name, case, sets=()):
     third = np.empty(r0.size, int)
     third[np.argsort(r0, kind="stable")] = np.arange(r0.size) * 3 // r0.size
     names = ("inner third", "mid third", "outer third")
-    # Rows: t; mean delta of each third; rms delta; mean radius of each third, csph then 1-D; mean
-    # pressure of each third, csph then 1-D.
-    hist = []
-    last = None
+    # Per snapshot at a 1-D output time: t; per third (inner, mid, outer) the mean delta, the mean
+    # radius (csph, 1-D), the mean pressure (csph, 1-D) and the median density over the 1-D
+    # density of the same mass element; the rms delta over all particles.
+    cols = ["t", "rms"] + [f"{q}_{k}" for q in ("delta", "r", "r1d", "p", "p1d", "rho_ratio")
+                           for k in range(3)]
+    h = {c: [] for c in cols}
     for p in paths[1:]:
         s = snap.load(p)
         t = float(s["time"])
@@ -93,39 +96,44 @@ def implosion(rep, csph, out, threads, deck_name, case, sets=()):
         o = np.argsort(s["id"])
         if not np.array_equal(s["id"][o], s0["id"][o0]):
             raise RuntimeError(f"{p}: not the particles of the first snapshot (the comparison needs every one)")
-        r = np.linalg.norm(s["position"], axis=1)[o]
         rq0, rq, rhoq, pq = prof[tk]
-        ref = np.interp(r0, rq0, rq)
+        r, ref = np.linalg.norm(s["position"], axis=1)[o], np.interp(r0, rq0, rq)
         d = r - ref
-        p3, p1 = s["pressure"][o], np.interp(r0, rq0, pq)
-        hist.append([t] + [d[third == k].mean() for k in range(3)] + [np.sqrt(np.mean(d * d))]
-                    + [r[third == k].mean() for k in range(3)] + [ref[third == k].mean() for k in range(3)]
-                    + [p3[third == k].mean() for k in range(3)] + [p1[third == k].mean() for k in range(3)])
-        last = (s["density"][o], np.interp(r0, rq0, rhoq))
-    h = np.array(hist)
-    if h.size == 0:
+        per = {"delta": d, "r": r, "r1d": ref, "p": s["pressure"][o], "p1d": np.interp(r0, rq0, pq)}
+        h["t"].append(t)
+        h["rms"].append(float(np.sqrt(np.mean(d * d))))
+        for k in range(3):
+            sel = third == k
+            for q, v in per.items():
+                h[f"{q}_{k}"].append(float(v[sel].mean()))
+            h[f"rho_ratio_{k}"].append(float(np.median(s["density"][o][sel] / np.interp(r0[sel], rq0, rhoq))))
+    h = {c: np.array(v) for c, v in h.items()}
+    if h["t"].size == 0:
         rep.check("snapshots at the 1-D output times", 0, 1, ">= 1", False)
         return None
+    np.savetxt(os.path.join(out, "history.csv"), np.column_stack([h[c] for c in cols]), delimiter=",",
+               header=",".join(cols), comments="", fmt="%.6g")
     for k in range(3):
-        worst = h[np.argmax(np.abs(h[:, 1 + k])), 1 + k] / dx
+        worst = h[f"delta_{k}"][np.argmax(np.abs(h[f"delta_{k}"]))] / dx
         rep.check(f"{names[k]}, mean of |x| - r_1D, largest over the snapshots (spacings): "
                   f"offset of {names[k]}, worst", worst, 0.0, f"abs <= {TOL_SPACINGS:g}",
                   abs(worst) <= TOL_SPACINGS)
-    rms = h[-1, 4] / dx
-    rep.check(f"t = {h[-1, 0]:g} us, rms of |x| - r_1D over all particles (spacings): rms offset",
+    te = h["t"][-1]
+    rms = h["rms"][-1] / dx
+    rep.check(f"t = {te:g} us, rms of |x| - r_1D over all particles (spacings): rms offset",
               rms, 0.0, f"<= {TOL_SPACINGS:g}", rms <= TOL_SPACINGS)
-    rho, rho1 = last
-    rep.info(f"t = {h[-1, 0]:g} us: median density / 1-D density of the same mass element",
-             float(np.median(rho / rho1)))
+    for k in range(3):
+        rep.info(f"t = {te:g} us: {names[k]}, median density / 1-D density of the same mass element",
+                 h[f"rho_ratio_{k}"][-1])
 
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.2), layout="constrained")
     for k, c in enumerate(("C0", "C1", "C2")):
-        ax[0].plot(h[:, 0], h[:, 5 + k], "o", color=c, ms=4, label=f"{names[k]}: csph")
-        ax[0].plot(h[:, 0], h[:, 8 + k], "-", color=c, lw=1, label=f"{names[k]}: 1-D")
-        ax[1].plot(h[:, 0], h[:, 1 + k] / dx, "o-", color=c, ms=3, label=names[k])
-        ax[2].plot(h[:, 0], h[:, 11 + k], "o", color=c, ms=4, label=f"{names[k]}: csph")
-        ax[2].plot(h[:, 0], h[:, 14 + k], "-", color=c, lw=1, label=f"{names[k]}: 1-D")
-    ax[1].plot(h[:, 0], h[:, 4] / dx, "k--", lw=1, label="rms over all particles")
+        ax[0].plot(h["t"], h[f"r_{k}"], "o", color=c, ms=4, label=f"{names[k]}: csph")
+        ax[0].plot(h["t"], h[f"r1d_{k}"], "-", color=c, lw=1, label=f"{names[k]}: 1-D")
+        ax[1].plot(h["t"], h[f"delta_{k}"] / dx, "o-", color=c, ms=3, label=names[k])
+        ax[2].plot(h["t"], h[f"p_{k}"], "o", color=c, ms=4, label=f"{names[k]}: csph")
+        ax[2].plot(h["t"], h[f"p1d_{k}"], "-", color=c, lw=1, label=f"{names[k]}: 1-D")
+    ax[1].plot(h["t"], h["rms"] / dx, "k--", lw=1, label="rms over all particles")
     ax[1].axhspan(-TOL_SPACINGS, TOL_SPACINGS, color="0.9", zorder=0)
     ax[0].set_xlabel("t (us)")
     ax[0].set_ylabel("mean radius (mm)")
