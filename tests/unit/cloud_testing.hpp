@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the unit tests that build particle clouds by hand (test_hydro,
-// test_pair_loop, test_solids, test_store_rows, test_summation, test_periodic_pairs).
+// test_pair_loop, test_solids, test_store_rows, test_summation, test_periodic_pairs,
+// test_adaptive_h).
 #include <random>
 #include <vector>
 
@@ -39,4 +40,27 @@ inline void list_within_h(const ParticleStore& ps, NeighborList& nl) {
   build_neighbor_list(ps[F::position], r, ps.n_owned(), nl);
 }
 
+// An nx x ny x nz lattice at origin + (a dx, b dy, c dz), a outermost: rho 1, p 2, c 1, s 1.2, no
+// tension floor, h = h_cell, the velocity v(x); and its half list within h.
+template <class Velocity>
+inline void lattice(ParticleStore& ps, NeighborList& nl, int nx, int ny, int nz, Vec3 d,
+                    Vec3 origin, double h_cell, Velocity v) {
+  ps.resize_owned(static_cast<std::size_t>(nx * ny * nz));
+  std::size_t i = 0;
+  for (int a = 0; a < nx; ++a)
+    for (int b = 0; b < ny; ++b)
+      for (int c = 0; c < nz; ++c, ++i) {
+        const Vec3 x{origin.x + a * d.x, origin.y + b * d.y, origin.z + c * d.z};
+        ps[F::position][i] = x;
+        ps[F::velocity][i] = v(x);
+        ps[F::mass][i] = d.x * d.y * d.z;
+        ps[F::density][i] = 1.0;
+        ps[F::pressure][i] = 2.0;
+        ps[F::sound_speed][i] = 1.0;
+        ps[F::hugoniot_slope][i] = 1.2;
+        ps[F::pressure_floor][i] = 0.0;
+        ps[F::smoothing_length][i] = h_cell;
+      }
+  list_within_h(ps, nl);
+}
 }  // namespace csph::cloudtest

@@ -47,29 +47,6 @@ void check_conservation(contact::SolverKind solver, kernels::KernelKind kernel,
   EXPECT_LT(std::abs(E), 1e-13 * Escale);
 }
 
-// An nx x ny x nz lattice at origin + (a dx, b dy, c dz), a outermost: rho 1, p 2, c 1, s 1.2, no
-// tension floor, h = h_cell, the velocity v(x); and its half list within h.
-template <class Velocity>
-void lattice(ParticleStore& ps, NeighborList& nl, int nx, int ny, int nz, Vec3 d, Vec3 origin,
-             double h_cell, Velocity v) {
-  ps.resize_owned(static_cast<std::size_t>(nx * ny * nz));
-  std::size_t i = 0;
-  for (int a = 0; a < nx; ++a)
-    for (int b = 0; b < ny; ++b)
-      for (int c = 0; c < nz; ++c, ++i) {
-        const Vec3 x{origin.x + a * d.x, origin.y + b * d.y, origin.z + c * d.z};
-        ps[F::position][i] = x;
-        ps[F::velocity][i] = v(x);
-        ps[F::mass][i] = d.x * d.y * d.z;
-        ps[F::density][i] = 1.0;
-        ps[F::pressure][i] = 2.0;
-        ps[F::sound_speed][i] = 1.0;
-        ps[F::hugoniot_slope][i] = 1.2;
-        ps[F::pressure_floor][i] = 0.0;
-        ps[F::smoothing_length][i] = h_cell;
-      }
-  cloudtest::list_within_h(ps, nl);
-}
 }  // namespace
 
 TEST(PairLoop, DukowiczConservesMomentumAndEnergyToRoundOff) {
@@ -118,8 +95,8 @@ TEST(PairLoop, UniformExpansionOnLatticeGivesMinusRhoDivV) {
   NeighborList nl;
   const int n = 14;
   const double dx = 0.1, alpha = 0.01;
-  lattice(ps, nl, n, n, n, {dx, dx, dx}, {0.5 * dx, 0.5 * dx, 0.5 * dx}, 1.2 * dx,
-          [&](const Vec3& x) { return alpha * x; });
+  cloudtest::lattice(ps, nl, n, n, n, {dx, dx, dx}, {0.5 * dx, 0.5 * dx, 0.5 * dx}, 1.2 * dx,
+                     [&](const Vec3& x) { return alpha * x; });
   PairWorkspace ws;
   compute_pair_rates(ps, nl, {}, ws);
   const std::size_t mid = static_cast<std::size_t>((7 * n + 7) * n + 7);
@@ -137,7 +114,7 @@ TEST(PairLoop, OwnContinuityGradientIsExactAtAFreeSurface) {
   NeighborList nl;
   const int n = 9;  // a cubic block; the particle at the centre of the x = 0 face is one-sided
   const double dx = 0.1, alpha = 0.01;
-  lattice(ps, nl, n, n, n, {dx, dx, dx}, {}, 1.2 * dx, [&](const Vec3& x) {
+  cloudtest::lattice(ps, nl, n, n, n, {dx, dx, dx}, {}, 1.2 * dx, [&](const Vec3& x) {
     return Vec3{0.0, -alpha * x.y, -alpha * x.z};  // div v = -2 alpha
   });
   PairWorkspace ws;
@@ -170,9 +147,10 @@ TEST(PairLoop, CorrectedContinuityIsExactOnAnisotropicLattice) {
   NeighborList nl;
   const int nx = 24, n = 8;  // interior particles and their neighbours have full support
   const double dx = 0.04, dy = 0.1, alpha = 0.01;
-  lattice(ps, nl, nx, n, n, {dx, dy, dy}, {}, 1.2 * std::cbrt(dx * dy * dy), [&](const Vec3& x) {
-    return Vec3{alpha * x.x, 0.5 * alpha * x.y, 0.0};
-  });
+  cloudtest::lattice(ps, nl, nx, n, n, {dx, dy, dy}, {}, 1.2 * std::cbrt(dx * dy * dy),
+                     [&](const Vec3& x) {
+                       return Vec3{alpha * x.x, 0.5 * alpha * x.y, 0.0};
+                     });
   PairWorkspace ws;
   compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
   PairOptions opt;
