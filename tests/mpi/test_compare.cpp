@@ -101,6 +101,11 @@ TEST(Compare, Sedov) {
 TEST(Compare, SedovVolumeConsistency) {
   compare("sedov.toml", {"run.volume_consistency=1"});
 }
+// E116 with the scale migrated with its particles and h to the ghosts (the band set so that it
+// acts within the 50 steps).
+TEST(Compare, SedovAdaptiveSmoothing) {
+  compare("sedov.toml", {"run.h_adapt=\"shape\"", "run.h_adapt_band=[0.75, 0.9]"});
+}
 TEST(Compare, PlateImpactB4C) {
   compare("plate_impact_b4c_b.toml");
 }

@@ -69,7 +69,9 @@ auto v3(const Vec3& v) {
 auto tie_of(const RunSpec& r) {
   return std::make_tuple(r.t_end, r.cfl, r.kernel, r.riemann, r.h_factor, r.neighbor_skin,
                          r.dt_initial, r.dt_max, r.dt_min, r.dt_growth, r.density_change,
-                         r.max_steps, r.threads, r.volume_consistency);
+                         r.max_steps, r.threads, r.volume_consistency, r.continuity_gradient,
+                         r.h_adapt, r.adapt.grow_below, r.adapt.shrink_above, r.adapt.max_scale,
+                         r.adapt.rate);
 }
 auto tie_of(const OutputSpec& o) {
   return std::make_tuple(o.snapshot_times, o.snapshot_every, o.checkpoint_every,
@@ -444,6 +446,35 @@ TEST(Deck, ContinuityGradient) {
   expect_error(kBase, {"run.continuity_gradient", "summation"},
                {"run.continuity_gradient=\"own\"", "run.continuity=\"summation\""});
   expect_error(kBase, {"run.continuity_gradient"}, {"run.continuity_gradient=\"mine\""});
+}
+
+TEST(Deck, AdaptiveSmoothing) {  // E115-E116
+  const SimulationConfig d = parse_deck(kBase, "test.toml");
+  EXPECT_EQ(d.run.h_adapt, "none");
+  EXPECT_EQ(d.run.adapt.grow_below, 0.5);
+  EXPECT_EQ(d.run.adapt.shrink_above, 0.8);
+  EXPECT_EQ(d.run.adapt.max_scale, 2.0);
+  EXPECT_EQ(d.run.adapt.rate, 0.05);
+  const SimulationConfig c = parse_deck(kBase, "test.toml",
+                                        {"run.h_adapt=\"shape\"", "run.h_adapt_band=[0.3, 0.9]",
+                                         "run.h_adapt_max=1.5", "run.h_adapt_rate=0.1"});
+  const SimulationConfig r = parse_deck(c.resolved_toml, "again.toml");
+  for (const SimulationConfig* x : {&c, &r}) {
+    EXPECT_EQ(x->run.h_adapt, "shape");
+    EXPECT_EQ(x->run.adapt.grow_below, 0.3);
+    EXPECT_EQ(x->run.adapt.shrink_above, 0.9);
+    EXPECT_EQ(x->run.adapt.max_scale, 1.5);
+    EXPECT_EQ(x->run.adapt.rate, 0.1);
+  }
+  expect_error(kBase, {"run.h_adapt", "shape"}, {"run.h_adapt=\"tensor\""});
+  expect_error(kBase, {"run.h_adapt_band", "two shapes"}, {"run.h_adapt_band=[0.8, 0.5]"});
+  expect_error(kBase, {"run.h_adapt_band", "two shapes"}, {"run.h_adapt_band=[0.5]"});
+  expect_error(kBase, {"run.h_adapt_band"}, {"run.h_adapt_band=[0, 0.5]"});
+  expect_error(kBase, {"run.h_adapt_max"}, {"run.h_adapt_max=0.9"});
+  expect_error(kBase, {"run.h_adapt_rate"}, {"run.h_adapt_rate=0"});
+  expect_error(
+      kBase, {"run.h_adapt", "kernel moment"},
+      {"run.h_adapt=\"shape\"", "run.kernel_correction=false", "run.reconstruction=\"none\""});
 }
 
 // A denormal component: scaled by the largest component, not by its overflowing reciprocal.

@@ -9,8 +9,22 @@ void update_smoothing_length(ParticleStore& ps, double h_factor) {
   const auto m = ps[F::mass];
   const auto rho = ps[F::density];
   auto h = ps[F::smoothing_length];
+  if (ps.enabled(F::smoothing_scale)) {  // E116a
+    const auto sc = ps[F::smoothing_scale];
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < ps.n_owned(); ++i)
+      h[i] = h_factor * sc[i] * std::cbrt(m[i] / rho[i]);
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < ps.n_owned(); ++i) h[i] = h_factor * std::cbrt(m[i] / rho[i]);
+}
+
+void update_smoothing_scale(ParticleStore& ps, const AdaptiveH& a) {
+  auto sc = ps[F::smoothing_scale];
+  const auto q = ps[F::moment_shape];
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) sc[i] = adapt_scale(sc[i], q[i], a);
 }
 
 void kick_drift_predict(ParticleStore& ps, double dt, const IntegratorOptions& opt) {
@@ -88,12 +102,15 @@ DtVote vote_time_step(const ParticleStore& ps, const IntegratorOptions& opt, dou
   const auto rho = ps[F::density];
   const auto drho = ps[F::density_rate];
   const auto id = ps[F::id];
+  // E116a: the vote takes the unscaled h, so that a grown support does not lengthen the step.
+  const auto sc =
+      ps.enabled(F::smoothing_scale) ? ps[F::smoothing_scale] : std::span<const double>{};
   const double inf = std::numeric_limits<double>::infinity();
   double best_cfl = inf, best_rho = inf;
   std::size_t i_cfl = 0, i_rho = 0;
   for (std::size_t i = 0; i < ps.n_owned(); ++i) {
     if (vs[i] > 0) {
-      const double t = opt.cfl * h[i] / vs[i];
+      const double t = opt.cfl * (sc.empty() ? h[i] : h[i] / sc[i]) / vs[i];
       if (t < best_cfl) best_cfl = t, i_cfl = i;
     }
     if (drho[i] != 0) {

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "csph/particles/store.hpp"
+#include "csph/physics/adaptive_h.hpp"
 
 namespace csph {
 
@@ -46,9 +47,14 @@ void kick_drift_predict(ParticleStore& ps, double dt, const IntegratorOptions& o
 // x^{n+1}, owned order); empty: the Pade update of the continuity equation.
 void correct(ParticleStore& ps, double dt, const IntegratorOptions& opt,
              std::span<const double> rho_end = {});
+// h = h_factor (m/rho)^(1/3) on the owned particles, times F::smoothing_scale where the store has
+// it (run.h_adapt, E116a).
 void update_smoothing_length(ParticleStore& ps, double h_factor);
+// E116b on the owned particles: F::smoothing_scale from F::moment_shape (the gradients' E115).
+void update_smoothing_scale(ParticleStore& ps, const AdaptiveH& a);
 
-// Time-step vote over owned particles; dt_prev <= 0 disables the growth limit.
+// Time-step vote over owned particles; dt_prev <= 0 disables the growth limit. The CFL term takes
+// h / smoothing_scale where the store has it (E116a).
 DtVote vote_time_step(const ParticleStore& ps, const IntegratorOptions& opt, double dt_prev);
 
 }  // namespace csph

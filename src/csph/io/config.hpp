@@ -6,6 +6,7 @@
 
 #include "csph/materials/material.hpp"
 #include "csph/parallel/decomposition.hpp"
+#include "csph/physics/adaptive_h.hpp"
 #include "csph/physics/boundary.hpp"
 #include "csph/setup/body.hpp"
 
@@ -38,6 +39,10 @@ struct RunSpec {
   Vec3 escape_center{};                  // mm: centre of the escape sphere
   // The continuity's pair direction: "pair" (M_i^-1 + M_j^-1)/2 (E37) | "own" M_i^-1 (E37b).
   std::string continuity_gradient = "pair";
+  // "none" | "shape": h_i scaled by s_i, which follows the shape of the kernel moment (E115-E116);
+  // h_adapt_band, h_adapt_max and h_adapt_rate in `adapt`.
+  std::string h_adapt = "none";
+  AdaptiveH adapt;
 };
 
 struct OutputSpec {

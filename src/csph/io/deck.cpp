@@ -66,7 +66,9 @@ void read_run(const Table& root, SimulationConfig& c) {
                                      "dt_min",         "dt_growth",
                                      "density_change", "max_steps",
                                      "threads",        "escape_radius",
-                                     "escape_center",  "continuity_gradient"});
+                                     "escape_center",  "continuity_gradient",
+                                     "h_adapt",        "h_adapt_band",
+                                     "h_adapt_max",    "h_adapt_rate"});
   RunSpec& r = c.run;
   r.t_end = t.number("t_end", kPositive);
   r.cfl = t.number("cfl", r.cfl, Range{0.0, 1.0, true, false});
@@ -87,6 +89,21 @@ void read_run(const Table& root, SimulationConfig& c) {
               "must be 0 with run.continuity = \"summation\" (the density is the kernel sum "
               "there)");
   r.h_factor = t.number("h_factor", r.h_factor, Range{0.8, 3.0});
+  r.h_adapt = t.choice("h_adapt", r.h_adapt, {"none", "shape"});  // E115-E116
+  if (const auto band = t.numbers("h_adapt_band", Range{0.0, 1.0, true, true}); !band.empty()) {
+    if (band.size() != 2 || !(band[0] < band[1]))
+      t.fail_at("h_adapt_band",
+                fmt::format("must be two shapes [grow below, shrink above] with 0 < first < "
+                            "second < 1, got {} value(s)",
+                            band.size()));
+    r.adapt.grow_below = band[0], r.adapt.shrink_above = band[1];
+  }
+  r.adapt.max_scale = t.number("h_adapt_max", r.adapt.max_scale, Range{1.0, 3.0});
+  r.adapt.rate = t.number("h_adapt_rate", r.adapt.rate, Range{0.0, 0.5, true, false});
+  if (r.h_adapt != "none" && !r.kernel_correction && r.reconstruction == "none")
+    t.fail_at("h_adapt",
+              "needs the kernel moment of the corrected gradients: run.kernel_correction = true "
+              "or run.reconstruction = \"muscl\"");
   r.neighbor_skin = t.number("neighbor_skin", r.neighbor_skin, Range{0.0, 1.0});
   r.dt_initial = t.number("dt_initial", r.dt_initial, kNonNegative);
   r.dt_max = t.number("dt_max", r.dt_max, kPositive);

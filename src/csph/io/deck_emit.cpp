@@ -63,6 +63,12 @@ std::string emit_resolved(const SimulationConfig& c) {
   kv(o, "volume_consistency", num(r.volume_consistency),
      "alpha of E113: continuity density relaxed to the particle arrangement, 0: off");
   kv(o, "h_factor", num(r.h_factor));
+  kv(o, "h_adapt", toml_quote(r.h_adapt),
+     "none | shape: h scaled by s, following the moment (E116)");
+  kv(o, "h_adapt_band", fmt::format("[{}, {}]", num(r.adapt.grow_below), num(r.adapt.shrink_above)),
+     "s grows below the first shape lambda_min/lambda_max (E115), shrinks above the second");
+  kv(o, "h_adapt_max", num(r.adapt.max_scale), "largest s");
+  kv(o, "h_adapt_rate", num(r.adapt.rate), "s changes by the factor 1 + rate per step");
   kv(o, "neighbor_skin", num(r.neighbor_skin), "fraction of h");
   kv(o, "dt_initial", num(r.dt_initial), "us, 0: from the CFL vote");
   kv(o, "dt_max", num(r.dt_max), "us");

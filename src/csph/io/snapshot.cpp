@@ -43,6 +43,7 @@ std::optional<double> checkpoint_default(int k) {
   // Evolved fields that checkpoints did not always hold. -1 is each one's "none" value: no
   // arrival recorded yet, no lighting time (the particle burns by its own model).
   if (k == F::reaction_time.index || k == F::lighting_time.index) return -1.0;
+  if (k == F::smoothing_scale.index) return 1.0;  // E116: a restart with run.h_adapt switched on
   return std::nullopt;
 }
 

@@ -62,8 +62,8 @@ inline constexpr std::int64_t kFormatVersion = 1;
 bool writes_field(int k, FileKind kind);
 
 // The value an evolved field takes when a checkpoint lacks it, for fields added after
-// checkpoints existed (reaction_time, lighting_time: -1); none for the others, which a
-// checkpoint must hold when they are enabled.
+// checkpoints existed (reaction_time, lighting_time: -1; smoothing_scale: 1); none for the
+// others, which a checkpoint must hold when they are enabled.
 std::optional<double> checkpoint_default(int k);
 
 // Root attributes, /particles and, serially, /materials into an open file (under MPI the root

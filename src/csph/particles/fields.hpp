@@ -82,11 +82,13 @@ inline constexpr FieldSpec table[] = {
   {"lighting_time",       "us",     f64,  evolved, on_demand, false, true,  plain, "programmed burn: lighting time t_l, shortest path through the explosive from the detonators over D_CJ (E95); -1 where none"},
   {"reaction_time",       "us",     f64,  evolved, on_demand, false, true,  plain, "explosive: the time lambda first reached 1/2 (end of that step; the detonation's arrival for csph analyze); -1 before"},
   {"volume_reference",    "1",      f64,  evolved, on_demand, false, false, plain, "volume consistency (E113): the particle's kernel sum of volumes S the first time its support was full; 0 before"},
+  {"smoothing_scale",     "1",      f64,  evolved, on_demand, false, true,  plain, "adaptive smoothing length (E116): h = h_factor s (m/rho)^(1/3), s in [1, run.h_adapt_max]"},
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, plain, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, plain, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, plain, "de/dt from the pair loop"},
   {"deviatoric_stress_rate", "GPa/us", sym6, rate,  on_demand, false, false, plain, "Jaumann rate dS/dt of the deviatoric stress (strength models)"},
   {"support_measure",     "1",      f64,  scratch, on_demand, true,  false, plain, "volume consistency (E113): G = h |sum_j V_j grad_i W_ij|, the first moment of the kernel support; >= 0.3 at a free surface (kFreeSurface)"},
+  {"moment_shape",        "1",      f64,  scratch, on_demand, false, false, plain, "adaptive smoothing (E115): lambda_min / lambda_max of the kernel moment M, from the gradients"},
   {"kernel_correction",   "1",      sym6, scratch, always,    true,  false, plain, "inverse kernel moment matrix M^-1 (kernel-gradient correction)"},
   {"pressure_gradient",   "GPa/mm", vec3, scratch, always,    true,  false, plain, "corrected SPH gradient of p (reconstruction)"},
   {"strain_rate",         "1/us",   sym6, carried, always,    true,  false, plain, "sym(grad v), corrected SPH gradient (reconstruction, strength); the strength models' predicted-state returns read the last evaluation's (E66, E100)"},
@@ -177,11 +179,13 @@ inline constexpr auto he_gas_volume = field<double>("he_gas_volume");
 inline constexpr auto lighting_time = field<double>("lighting_time");
 inline constexpr auto reaction_time = field<double>("reaction_time");
 inline constexpr auto volume_reference = field<double>("volume_reference");
+inline constexpr auto smoothing_scale = field<double>("smoothing_scale");
 inline constexpr auto acceleration = field<Vec3>("acceleration");
 inline constexpr auto density_rate = field<double>("density_rate");
 inline constexpr auto energy_rate = field<double>("energy_rate");
 inline constexpr auto deviatoric_stress_rate = field<SymTensor3>("deviatoric_stress_rate");
 inline constexpr auto support_measure = field<double>("support_measure");
+inline constexpr auto moment_shape = field<double>("moment_shape");
 inline constexpr auto kernel_correction = field<SymTensor3>("kernel_correction");
 inline constexpr auto pressure_gradient = field<Vec3>("pressure_gradient");
 inline constexpr auto strain_rate = field<SymTensor3>("strain_rate");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 
+#include "csph/physics/adaptive_h.hpp"
 #include "csph/physics/thread_range.hpp"
 
 namespace csph {
@@ -87,6 +88,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
   auto sp = with_spin ? ps[F::spin] : ps[F::acceleration].first(n);
   auto kc = ps[F::kernel_correction];
   const SumRows rows{kc, sr, gp, sp};
+  const auto shape = ps.enabled(F::moment_shape) ? ps[F::moment_shape] : std::span<double>{};
   // The columns as plain doubles (as in analysis/probes.cpp) for the mirrored terms of own rows.
   static_assert(sizeof(SymTensor3) == 6 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
   double* const kcd = reinterpret_cast<double*>(kc.data());
@@ -166,6 +168,7 @@ void gradients(ParticleStore& ps, const NeighborList& nl, PairWorkspace& ws,
     double own[kStride];
     rows.load(i, own);
     for (int c = 0; c < kStride; ++c) s[c] += own[c];
+    if (!shape.empty()) shape[i] = moment_shape(s);  // E115, of M before E104's bound
     double inv[6] = {1, 1, 1, 0, 0, 0};
     if (!invert_sym(s, inv)) inv[0] = inv[1] = inv[2] = 1, inv[3] = inv[4] = inv[5] = 0;
     const double Mi[3][3] = {

@@ -7,8 +7,9 @@
 //   L_i   = [sum_j V_j (v_j - v_i) (x) |W'| e] M_i^-1         (L_ab = d v_a / d x_b)
 // with V_j = m_j / rho_j and gW at h_ij = (h_i + h_j)/2. Where M is ill-conditioned (free
 // surfaces, isolated particles) the uncorrected sums are used. Writes kernel_correction,
-// pressure_gradient, strain_rate = sym(L) and, where the store has it (strength runs), spin (axial
-// vector of skew(L)). Without a spin column the owned rows of acceleration serve as scratch and
+// pressure_gradient, strain_rate = sym(L), where the store has it (strength runs) spin (axial
+// vector of skew(L)) and, where the store has it (run.h_adapt), moment_shape = the E115 shape of
+// M. Without a spin column the owned rows of acceleration serve as scratch and
 // are left holding garbage: compute_pair_rates, which follows, overwrites them. image_source as
 // for compute_pair_rates: a pair across a periodic face is evaluated once.
 #include <cstdint>

@@ -61,6 +61,10 @@ void Simulation::build_materials() {
     ps_.enable(F::volume_reference.index);
     ps_.enable(F::support_measure.index);
   }
+  if (cfg_.run.h_adapt == "shape") {  // E115-E116
+    ps_.enable(F::smoothing_scale.index);
+    ps_.enable(F::moment_shape.index);
+  }
   if (has_reactive_) ph_he_ = timer_.phase("reaction");
   burn_speed_.assign(materials_.size(), 0.0);
   programmed_.assign(materials_.size(), 0);
@@ -87,6 +91,7 @@ void Simulation::initialize() {
   for (const auto& src : cfg_.energy_sources) deposit_energy(src, ps_);
   init_lighting();  // E95-E96; deck errors (unreached, cut off) before the run
   if (ps_.enabled(F::reaction_time)) std::ranges::fill(ps_[F::reaction_time], -1.0);
+  if (ps_.enabled(F::smoothing_scale)) std::ranges::fill(ps_[F::smoothing_scale], 1.0);  // E116
   fire_detonators(-1.0, 0.0);  // detonators at t = 0
   apply_programmed_burn(0.0);
   record_reaction_times(0.0);
@@ -162,6 +167,10 @@ void Simulation::step() {
           materials_[m]->correct_state(ps_, ranges_[m].first, ranges_[m].second, dt_);
     }
   });
+  if (ps_.enabled(F::smoothing_scale)) {  // E116b: s from the shape of this step's moment (E115)
+    PhaseTimer::Scope s(timer_, ph_int_);
+    update_smoothing_scale(ps_, cfg_.run.adapt);
+  }
   if (cfg_.run.volume_consistency > 0) {  // E113: rho^{n+1} relaxed to the arrangement at x^{n+1}
     PhaseTimer::Scope s(timer_, ph_grad_);
     volume_consistency();
