@@ -134,3 +134,26 @@ TEST(VolumeConsistency, RelaxationRestoresTheArrangementsDensity) {
   relax_volume_consistency(ps, S, full, 1.0, 0.5);
   EXPECT_NEAR(rho[at(0, 0, 0)], 0.97 * std::pow(1.0 / 0.97, 0.5 / 1.2), 1e-12);
 }
+
+// With run.h_adapt, E113 takes the unscaled h / s: scaling a particle's h and its s together
+// (here every other particle's, by up to 2) leaves S, G and the full-support flags as they were.
+TEST(VolumeConsistency, SumsTakeTheUnscaledSmoothingLength) {
+  ParticleStore plain, scaled;
+  lattice(plain, 1.0);
+  lattice(scaled, 1.0);
+  scaled.enable(F::smoothing_scale.index);
+  for (std::size_t i = 0; i < scaled.n_owned(); ++i) {
+    const double s = i % 2 ? 1.0 + 0.1 * double(i % 11) : 1.0;
+    scaled[F::smoothing_scale][i] = s;
+    scaled[F::smoothing_length][i] *= s;
+  }
+  std::vector<double> S0, G0, S1, G1;
+  std::vector<std::uint8_t> f0, f1;
+  sums(plain, S0, G0, &f0);
+  sums(scaled, S1, G1, &f1);
+  for (std::size_t i = 0; i < S0.size(); ++i) {
+    EXPECT_NEAR(S1[i], S0[i], 1e-13) << i;
+    EXPECT_NEAR(G1[i], G0[i], 1e-13) << i;
+    EXPECT_EQ(f1[i], f0[i]) << i;
+  }
+}

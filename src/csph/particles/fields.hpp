@@ -82,7 +82,7 @@ inline constexpr FieldSpec table[] = {
   {"lighting_time",       "us",     f64,  evolved, on_demand, false, true,  plain, "programmed burn: lighting time t_l, shortest path through the explosive from the detonators over D_CJ (E95); -1 where none"},
   {"reaction_time",       "us",     f64,  evolved, on_demand, false, true,  plain, "explosive: the time lambda first reached 1/2 (end of that step; the detonation's arrival for csph analyze); -1 before"},
   {"volume_reference",    "1",      f64,  evolved, on_demand, false, false, plain, "volume consistency (E113): the particle's kernel sum of volumes S the first time its support was full; 0 before"},
-  {"smoothing_scale",     "1",      f64,  evolved, on_demand, false, true,  plain, "adaptive smoothing length (E116): h = h_factor s (m/rho)^(1/3), s in [1, run.h_adapt_max]"},
+  {"smoothing_scale",     "1",      f64,  evolved, on_demand, true,  true,  plain, "adaptive smoothing length (E116): h = h_factor s (m/rho)^(1/3), s in [1, run.h_adapt_max]"},
   {"acceleration",        "km/s/us",vec3, rate,    always,    false, false, plain, "dv/dt from the pair loop"},
   {"density_rate",        "g/cm^3/us", f64, rate,  always,    false, false, plain, "drho/dt from the pair loop"},
   {"energy_rate",         "MJ/kg/us", f64, rate,   always,    false, false, plain, "de/dt from the pair loop"},

@@ -7,13 +7,25 @@ namespace csph {
 
 namespace {
 
+// h / s (E116a): E113 measures the arrangement at the smoothing length its reference was taken
+// with, whatever the scale of run.h_adapt does to the support.
+std::vector<double> base_smoothing_length(const ParticleStore& ps) {
+  const auto h = ps[F::smoothing_length];
+  std::vector<double> hb(h.begin(), h.end());
+  if (ps.enabled(F::smoothing_scale)) {
+    const auto s = ps[F::smoothing_scale];
+    for (std::size_t i = 0; i < hb.size(); ++i) hb[i] /= s[i];
+  }
+  return hb;
+}
+
 template <class Kernel>
 void sums(ParticleStore& ps, const NeighborList& nl, std::vector<double>& S) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
   const auto m = ps[F::mass];
   const auto rho = ps[F::density];
-  const auto h = ps[F::smoothing_length];
+  const std::vector<double> h = base_smoothing_length(ps);
   S.assign(n, 0.0);
   std::vector<Vec3> g(n, Vec3{0.0, 0.0, 0.0});
   for (std::size_t i = 0; i < n; ++i) S[i] = m[i] / rho[i] * Kernel::w(0.0, h[i]);
@@ -55,7 +67,7 @@ void mark_full_support(const ParticleStore& ps, const NeighborList& nl,
                        std::vector<std::uint8_t>& full) {
   const std::size_t n = ps.n_owned();
   const auto x = ps[F::position];
-  const auto h = ps[F::smoothing_length];
+  const std::vector<double> h = base_smoothing_length(ps);
   const auto G = ps[F::support_measure];
   full.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) full[i] = G[i] < kFreeSurface ? 1 : 0;
@@ -78,7 +90,7 @@ double relax_volume_consistency(ParticleStore& ps, std::span<const double> S,
   auto rho = ps[F::density];
   auto ref = ps[F::volume_reference];
   const auto c = ps[F::sound_speed];
-  const auto h = ps[F::smoothing_length];
+  const std::vector<double> h = base_smoothing_length(ps);
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (std::size_t i = 0; i < ps.n_owned(); ++i) {

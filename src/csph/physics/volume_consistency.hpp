@@ -15,6 +15,8 @@
 //   rho_i <- rho_i (S_i / S_i^0)^theta_i,   theta_i = min(1, alpha dt c_i / h_i).          (E113b)
 // Mass, momentum and specific energy are untouched, so the conservation figures are too.
 // Simulation::step leaves out the materials with a strength model (E113: the Taylor bar).
+// With run.h_adapt, every h here is the unscaled h / s (E116a): the reference S_i^0 and the sums
+// after it measure the arrangement with the same support (ghosts carry s for it).
 #include <cstdint>
 #include <span>
 #include <vector>
