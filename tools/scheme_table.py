@@ -35,6 +35,14 @@ CANDIDATES = {
           ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=1.2", "run.continuity_gradient=own"]),
     "L": ("riemann + own continuity gradient, Wendland C2, h 2.0",
           ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=2.0", "run.continuity_gradient=own"]),
+    "M": ("riemann + h from the moment's shape, Wendland C2, h 1.2",
+          ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=1.2", "run.h_adapt=shape"]),
+    "N": ("riemann + own continuity gradient + h from the moment's shape, Wendland C2, h 1.2",
+          ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=1.2", "run.continuity_gradient=own",
+           "run.h_adapt=shape"]),
+    "O": ("riemann + volume consistency 1 + own continuity gradient + h from the moment's shape, Wendland C2, h 1.2",
+          ["run.continuity=riemann", "run.kernel=wendland_c2", "run.h_factor=1.2", "run.volume_consistency=1",
+           "run.continuity_gradient=own", "run.h_adapt=shape"]),
 }
 for _k, (_l, _s) in CANDIDATES.items():
     _s += ["run.reconstruction=muscl", "run.riemann=dukowicz"]
@@ -42,6 +50,8 @@ for _k, (_l, _s) in CANDIDATES.items():
         _s.append("run.volume_consistency=0")
     if not any(s.startswith("run.continuity_gradient=") for s in _s):
         _s.append("run.continuity_gradient=pair")
+    if not any(s.startswith("run.h_adapt=") for s in _s):
+        _s.append("run.h_adapt=none")
 
 CASES = ["sod", "noh", "sedov", "flyer", "elastic_wave", "elastic_plastic", "plate_oscillation",
          "plate_impact_b4c", "he_planar", "he_planar_programmed", "he_shock_initiation",
