@@ -14,9 +14,10 @@ namespace {
 // R diag(a, b, c) R^T with R the rotation by `t` about (1, 1, 1)/sqrt(3), as xx yy zz xy yz zx.
 void rotated(double a, double b, double c, double t, double m[6]) {
   const double u = 1.0 / std::sqrt(3.0), ct = std::cos(t), st = std::sin(t);
-  const double R[3][3] = {{ct + u * u * (1 - ct), u * u * (1 - ct) - u * st, u * u * (1 - ct) + u * st},
-                          {u * u * (1 - ct) + u * st, ct + u * u * (1 - ct), u * u * (1 - ct) - u * st},
-                          {u * u * (1 - ct) - u * st, u * u * (1 - ct) + u * st, ct + u * u * (1 - ct)}};
+  const double R[3][3] = {
+      {ct + u * u * (1 - ct), u * u * (1 - ct) - u * st, u * u * (1 - ct) + u * st},
+      {u * u * (1 - ct) + u * st, ct + u * u * (1 - ct), u * u * (1 - ct) - u * st},
+      {u * u * (1 - ct) - u * st, u * u * (1 - ct) + u * st, ct + u * u * (1 - ct)}};
   const double d[3] = {a, b, c};
   double M[3][3] = {};
   for (int i = 0; i < 3; ++i)
@@ -78,7 +79,9 @@ TEST(AdaptiveH, GradientsGiveTheShapeOfTheArrangement) {
                        [](const Vec3&) { return Vec3{}; });
     PairWorkspace ws;
     compute_gradients(ps, nl, kernels::KernelKind::wendland_c2, ws);
-    const auto at = [&](int a, int b, int c) { return static_cast<std::size_t>((a * n + b) * n + c); };
+    const auto at = [&](int a, int b, int c) {
+      return static_cast<std::size_t>((a * n + b) * n + c);
+    };
     const double q = ps[F::moment_shape][at(5, 5, 5)];
     const SymTensor3 inv = ps[F::kernel_correction][at(5, 5, 5)];  // M^-1: the same ratio
     EXPECT_NEAR(q, std::min(inv.xx, inv.yy) / std::max(inv.xx, inv.yy), 1e-12) << stretch;
@@ -100,7 +103,8 @@ TEST(AdaptiveH, GradientsGiveTheShapeOfTheArrangement) {
 TEST(AdaptiveH, ScaleMultipliesHButNotTheTimeStep) {
   ParticleStore ps;
   NeighborList nl;
-  cloudtest::lattice(ps, nl, 3, 3, 3, {0.1, 0.1, 0.1}, {}, 0.12, [](const Vec3&) { return Vec3{}; });
+  cloudtest::lattice(ps, nl, 3, 3, 3, {0.1, 0.1, 0.1}, {}, 0.12,
+                     [](const Vec3&) { return Vec3{}; });
   for (std::size_t i = 0; i < ps.n_owned(); ++i) ps[F::signal_speed][i] = 2.0 + 0.1 * double(i);
   const IntegratorOptions opt;
   update_smoothing_length(ps, opt.h_factor);

@@ -42,8 +42,8 @@ inline double moment_shape(const double m[6]) {
   const double p = std::sqrt(p2);
   // det(B) / 2 = cos(3 phi)
   const double bx = dx / p, by = dy / p, bz = dz / p, bxy = xy / p, byz = yz / p, bzx = zx / p;
-  const double det = bx * (by * bz - byz * byz) - bxy * (bxy * bz - byz * bzx) +
-                     bzx * (bxy * byz - by * bzx);
+  const double det =
+      bx * (by * bz - byz * byz) - bxy * (bxy * bz - byz * bzx) + bzx * (bxy * byz - by * bzx);
   const double phi = std::acos(std::clamp(0.5 * det, -1.0, 1.0)) / 3.0;
   const double lmax = q + 2.0 * p * std::cos(phi);
   const double lmin = q + 2.0 * p * std::cos(phi + 2.0 * std::numbers::pi / 3.0);

@@ -238,8 +238,8 @@ void Simulation::update_materials() {
 
 // E113 on the owned particles of the materials without a strength model.
 void Simulation::volume_consistency() {
-  apply_halo({F::position.index, F::smoothing_length.index, F::density.index,
-              F::smoothing_scale.index});
+  apply_halo(
+      {F::position.index, F::smoothing_length.index, F::density.index, F::smoothing_scale.index});
   compute_kernel_sums(ps_, nl_, pair_opt_.kernel, vc_sum_);
   apply_halo({F::support_measure.index});
   mark_full_support(ps_, nl_, vc_full_);
