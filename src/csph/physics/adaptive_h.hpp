@@ -4,7 +4,7 @@
 //
 // The kernel moment M_i = sum_j V_j r_ij |W'| e (x) e of the corrected gradients (E34) is I where
 // the support is full and isotropic. Where the arrangement is stretched along one direction (the
-// radial layers of a converging shell drawn apart, a free surface) its smallest eigenvalue falls:
+// radial layers of a converging shell drawn apart, a thin sheet) its smallest eigenvalue falls:
 // the support no longer reaches the next layer along that direction. The shape
 //   q_i = lambda_min(M_i) / lambda_max(M_i)  in [0, 1]                                    (E115)
 // measures it, and an evolved scale s_i >= 1 of the smoothing length,
