@@ -9,15 +9,11 @@ void update_smoothing_length(ParticleStore& ps, double h_factor) {
   const auto m = ps[F::mass];
   const auto rho = ps[F::density];
   auto h = ps[F::smoothing_length];
-  if (ps.enabled(F::smoothing_scale)) {  // E116a
-    const auto sc = ps[F::smoothing_scale];
+  const auto sc =  // E116a
+      ps.enabled(F::smoothing_scale) ? ps[F::smoothing_scale] : std::span<const double>{};
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < ps.n_owned(); ++i)
-      h[i] = h_factor * sc[i] * std::cbrt(m[i] / rho[i]);
-    return;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < ps.n_owned(); ++i) h[i] = h_factor * std::cbrt(m[i] / rho[i]);
+  for (std::size_t i = 0; i < ps.n_owned(); ++i)
+    h[i] = h_factor * (sc.empty() ? 1.0 : sc[i]) * std::cbrt(m[i] / rho[i]);
 }
 
 void update_smoothing_scale(ParticleStore& ps, const AdaptiveH& a) {
