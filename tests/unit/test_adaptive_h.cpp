@@ -105,7 +105,10 @@ TEST(AdaptiveH, ScaleMultipliesHButNotTheTimeStep) {
   NeighborList nl;
   cloudtest::lattice(ps, nl, 3, 3, 3, {0.1, 0.1, 0.1}, {}, 0.12,
                      [](const Vec3&) { return Vec3{}; });
-  for (std::size_t i = 0; i < ps.n_owned(); ++i) ps[F::signal_speed][i] = 2.0 + 0.1 * double(i);
+  for (std::size_t i = 0; i < ps.n_owned(); ++i) {
+    ps[F::id][i] = static_cast<std::int64_t>(i);
+    ps[F::signal_speed][i] = 2.0 + 0.1 * double(i);
+  }
   const IntegratorOptions opt;
   update_smoothing_length(ps, opt.h_factor);
   const double h0 = ps[F::smoothing_length][4];
@@ -116,5 +119,6 @@ TEST(AdaptiveH, ScaleMultipliesHButNotTheTimeStep) {
   EXPECT_DOUBLE_EQ(ps[F::smoothing_length][4], 1.2 * h0);
   const DtVote v1 = vote_time_step(ps, opt, -1);
   EXPECT_DOUBLE_EQ(v1.dt, v0.dt);
+  EXPECT_EQ(v0.particle, 26);  // the fastest signal; with the scaled h it would be particle 0
   EXPECT_EQ(v1.particle, v0.particle);
 }
